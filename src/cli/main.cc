@@ -1,0 +1,26 @@
+// hbal: derive reduced models of a humanoid, balance it, and run scenarios.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/info_command.h"
+#include "model/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"hbal: simplified dynamics and balance control of humanoid robots (Yamane)"};
+  app.require_subcommand(1);
+  hbal::AddInfoCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const hbal::Error& e) {
+    std::fprintf(stderr, "hbal: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hbal: internal error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

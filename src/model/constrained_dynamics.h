@@ -1,0 +1,46 @@
+// full dynamics under flat contact constraints (paper III-B, eqs. 4-7), read from mujoco.
+#ifndef HBAL_MODEL_CONSTRAINED_DYNAMICS_H_
+#define HBAL_MODEL_CONSTRAINED_DYNAMICS_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+namespace hbal {
+
+// the terms of eqs. (4)-(7) at one state (θ, θ̇) with a set of contact bodies
+struct ConstrainedDynamics {
+  Eigen::MatrixXd M;           // joint-space inertia, n x n (eq. 4)
+  Eigen::VectorXd h;           // c + g = qfrc_bias - qfrc_passive, n (eq. 4)
+  Eigen::MatrixXd St;          // S^T from the actuator moments, n x nu (eq. 5)
+  Eigen::MatrixXd Jc;          // contact jacobian, 6 rows per body, m x n (eq. 6)
+  Eigen::VectorXd Jcdot_qvel;  // J̇_C θ̇, m (eq. 6)
+  Eigen::MatrixXd Phi;         // constrained inverse inertia Φ, n x n (eq. 7)
+  Eigen::VectorXd phi;         // φ, n (eq. 7)
+
+  // θ̈ = Φ Sᵀ τ + φ (eq. 7)
+  Eigen::VectorXd Acceleration(const Eigen::VectorXd& tau) const { return Phi * St * tau + phi; }
+};
+
+// which terms to compute: Φ needs M, J_C; φ needs h and J̇_C θ̇ too
+enum class DynamicsTerms { kPhiOnly, kAll };
+
+// evaluates eqs. (4)-(7) at (qpos, qvel); each contact body adds 6 world-frame rows at its
+// origin (3 translational, then 3 rotational). uses d as scratch: d's state is overwritten.
+ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
+                                               const Eigen::VectorXd& qpos,
+                                               const Eigen::VectorXd& qvel,
+                                               const std::vector<int>& contact_bodies,
+                                               DynamicsTerms terms = DynamicsTerms::kAll);
+
+// the 6 rows per body of J_C at the kinematics already in d (mj_kinematics, mj_comPos done)
+Eigen::MatrixXd ContactJacobian(const mjModel* m, const mjData* d,
+                                const std::vector<int>& contact_bodies);
+
+// rank of a symmetric psd matrix: eigenvalues above relative_tolerance times the largest
+int SymmetricRank(const Eigen::MatrixXd& symmetric, double relative_tolerance = 1e-9);
+
+}  // namespace hbal
+
+#endif  // HBAL_MODEL_CONSTRAINED_DYNAMICS_H_

@@ -1,0 +1,40 @@
+// τ₀: the joint torques that hold a pose at rest on its contact bodies (eq. 8).
+#ifndef HBAL_MODEL_HOLDING_TORQUE_H_
+#define HBAL_MODEL_HOLDING_TORQUE_H_
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+namespace hbal {
+
+// with two feet down, τ₀ is not unique (an internal force between the feet does no work).
+// the rule: the contact forces are point forces at the four sole corners of each contact body,
+// and we take the corner forces of least squared magnitude that balance the unactuated rows of
+// eq. (4) at rest (Zᵀh = ZᵀJ_pᵀf, Z spanning the left null space of Sᵀ); τ₀ then follows
+// from the actuated rows, Sᵀτ₀ = h − J_pᵀf. at rest the forces lie in range(J_Cᵀ), which Φ
+// annihilates, so Φ₀Sᵀτ₀ + φ₀ = 0 holds exactly. the same rule gives τᵢ at sampled poses.
+struct ContactTorque {
+  Eigen::VectorXd tau;            // τ, nu
+  Eigen::VectorXd corner_forces;  // world-frame force at each sole corner, 3 per corner
+  double acceleration_residual;   // |Φ Sᵀ τ + φ − θ̈| (eq. 7; eq. 8 at rest), rad/s²
+  double min_normal_force;        // smallest corner force along the floor normal (+z), N
+  double max_friction_ratio;      // largest tangential / normal corner force
+  // true when every corner pushes (f_z ≥ 0) and stays in the μ = 1 pyramid
+  bool FloorCanHold() const { return min_normal_force >= 0 && max_friction_ratio <= 1; }
+};
+
+// the torques that produce θ̈ = qacc at (qpos, qvel) by the rule above (Zᵀ(Mθ̈ + h) = ZᵀJ_pᵀf);
+// qacc must satisfy eq. (6). uses d as scratch: d's state is overwritten
+ContactTorque ComputeContactTorque(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
+                                   const Eigen::VectorXd& qvel, const Eigen::VectorXd& qacc,
+                                   const std::vector<int>& contact_bodies);
+
+// τ₀ of eq. (8): zero velocity and acceleration
+ContactTorque ComputeHoldingTorque(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
+                                   const std::vector<int>& contact_bodies);
+
+}  // namespace hbal
+
+#endif  // HBAL_MODEL_HOLDING_TORQUE_H_

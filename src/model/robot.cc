@@ -1,0 +1,130 @@
+#include "model/robot.h"
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+#include "model/error.h"
+
+namespace hbal {
+namespace {
+
+std::string OneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+std::string JoinNames(const std::vector<std::string>& names) {
+  std::string joined;
+  for (const std::string& name : names) {
+    if (!joined.empty()) joined += ", ";
+    joined += name;
+  }
+  return joined;
+}
+
+void ThrowMujocoError(const char* message) {
+  throw Error("mujoco: " + OneLine(message));
+}
+
+}  // namespace
+
+void InstallMujocoErrorHandler() { mju_user_error = ThrowMujocoError; }
+
+Robot::Robot(MjModelPtr model, std::string path)
+    : model_(std::move(model)), data_(mj_makeData(model_.get())), path_(std::move(path)) {
+  if (!data_) throw Error(path_ + ": mujoco could not allocate mjData");
+}
+
+Robot Robot::Load(const std::string& mjcf_path) {
+  InstallMujocoErrorHandler();
+  if (!std::ifstream(mjcf_path).good()) {
+    throw Error(mjcf_path + ": cannot open file");
+  }
+  std::array<char, 1000> error{};
+  mjModel* model = mj_loadXML(mjcf_path.c_str(), nullptr, error.data(), error.size());
+  if (!model) {
+    throw Error(mjcf_path + ": " + OneLine(error.data()));
+  }
+  return Robot(MjModelPtr(model), mjcf_path);
+}
+
+double Robot::TotalMass() const {
+  double mass = 0;
+  for (int b = 1; b < model_->nbody; ++b) mass += model_->body_mass[b];
+  return mass;
+}
+
+std::vector<std::string> Robot::BodyNames() const {
+  std::vector<std::string> names;
+  for (int b = 1; b < model_->nbody; ++b) names.push_back(BodyName(b));
+  return names;
+}
+
+std::string Robot::BodyName(int id) const {
+  const char* name = mj_id2name(model_.get(), mjOBJ_BODY, id);
+  return name ? name : "body" + std::to_string(id);
+}
+
+std::string Robot::DofName(int dof) const {
+  int joint = model_->dof_jntid[dof];
+  const char* name = mj_id2name(model_.get(), mjOBJ_JOINT, joint);
+  std::string joint_name = name ? name : "joint" + std::to_string(joint);
+  int first = model_->jnt_dofadr[joint];
+  int count = 1;
+  if (model_->jnt_type[joint] == mjJNT_FREE) count = 6;
+  if (model_->jnt_type[joint] == mjJNT_BALL) count = 3;
+  if (count == 1) return joint_name;
+  static const char* kFreeSuffix[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  static const char* kBallSuffix[3] = {"rx", "ry", "rz"};
+  const char* suffix = count == 6 ? kFreeSuffix[dof - first] : kBallSuffix[dof - first];
+  return joint_name + "." + suffix;
+}
+
+int Robot::BodyId(const std::string& name) const {
+  int id = mj_name2id(model_.get(), mjOBJ_BODY, name.c_str());
+  if (id <= 0) {
+    throw Error(path_ + ": unknown body '" + name + "'; bodies: " + JoinNames(BodyNames()));
+  }
+  return id;
+}
+
+std::vector<int> Robot::BodyIds(const std::vector<std::string>& names) const {
+  std::vector<int> ids;
+  for (const std::string& name : names) {
+    int id = BodyId(name);
+    for (int other : ids) {
+      if (other == id) throw Error(path_ + ": body '" + name + "' listed twice");
+    }
+    ids.push_back(id);
+  }
+  return ids;
+}
+
+std::vector<std::string> Robot::KeyframeNames() const {
+  std::vector<std::string> names;
+  for (int k = 0; k < model_->nkey; ++k) {
+    const char* name = mj_id2name(model_.get(), mjOBJ_KEY, k);
+    if (name) names.push_back(name);
+  }
+  return names;
+}
+
+Eigen::VectorXd Robot::PoseQpos(const std::string& pose_name) const {
+  const mjModel* m = model_.get();
+  if (pose_name == "default") return Eigen::Map<const Eigen::VectorXd>(m->qpos0, m->nq);
+  int key = mj_name2id(m, mjOBJ_KEY, pose_name.c_str());
+  if (key < 0) {
+    std::vector<std::string> names = KeyframeNames();
+    names.push_back("default");
+    throw Error(path_ + ": unknown pose '" + pose_name + "'; poses: " + JoinNames(names));
+  }
+  return Eigen::Map<const Eigen::VectorXd>(m->key_qpos + key * m->nq, m->nq);
+}
+
+}  // namespace hbal

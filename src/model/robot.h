@@ -1,0 +1,66 @@
+// a loaded mjcf model with its scratch data, and name look-ups that fail with clear errors.
+#ifndef HBAL_MODEL_ROBOT_H_
+#define HBAL_MODEL_ROBOT_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+namespace hbal {
+
+struct MjModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct MjDataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
+using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
+
+class Robot {
+ public:
+  // loads an mjcf file; throws Error with mujoco's parser message (file and line)
+  static Robot Load(const std::string& mjcf_path);
+
+  const mjModel* model() const { return model_.get(); }
+  mjModel* mutable_model() { return model_.get(); }
+  // scratch data owned by this robot; not for concurrent use
+  mjData* data() const { return data_.get(); }
+  MjDataPtr MakeData() const { return MjDataPtr(mj_makeData(model_.get())); }
+  const std::string& path() const { return path_; }
+
+  int nq() const { return model_->nq; }
+  int nv() const { return model_->nv; }
+  int nu() const { return model_->nu; }
+  double TotalMass() const;
+
+  // body names without the world body, in id order
+  std::vector<std::string> BodyNames() const;
+  // throws Error listing the valid names when the body does not exist
+  int BodyId(const std::string& name) const;
+  std::vector<int> BodyIds(const std::vector<std::string>& names) const;
+  std::string BodyName(int id) const;
+  // name of the joint that owns a dof
+  std::string DofName(int dof) const;
+
+  // qpos of a keyframe, or the model's qpos0 for "default"; throws listing the keyframes
+  Eigen::VectorXd PoseQpos(const std::string& pose_name) const;
+  std::vector<std::string> KeyframeNames() const;
+
+ private:
+  Robot(MjModelPtr model, std::string path);
+
+  MjModelPtr model_;
+  MjDataPtr data_;
+  std::string path_;
+};
+
+// installs a mujoco error handler that throws Error instead of exiting the process
+void InstallMujocoErrorHandler();
+
+}  // namespace hbal
+
+#endif  // HBAL_MODEL_ROBOT_H_

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# bad input: a non-zero exit and one clear line on stderr naming what is wrong.
+set -u
+hbal=$1
+repo=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+printf '<mujoco>\n  <worldbody>\n    <body name="a">\n  </worldbody>\n' > "$tmp/broken.xml"
+fail=0
+
+# expect_error DESCRIPTION PATTERN COMMAND...: exits non-zero, one stderr line matching PATTERN
+expect_error() {
+  local what=$1 pattern=$2
+  shift 2
+  local err
+  err=$("$@" 2>&1 >/dev/null)
+  local code=$?
+  local lines
+  lines=$(printf '%s\n' "$err" | grep -c .)
+  if [ $code -eq 0 ]; then echo "FAIL $what: exit 0"; fail=1; return; fi
+  if [ $code -ge 128 ]; then echo "FAIL $what: crashed (exit $code)"; fail=1; return; fi
+  if [ "$lines" -ne 1 ]; then echo "FAIL $what: $lines lines: $err"; fail=1; return; fi
+  if ! grep -q -- "$pattern" <<<"$err"; then echo "FAIL $what: '$err' lacks '$pattern'"; fail=1; return; fi
+  echo "ok   $what: $err"
+}
+
+model="$repo/mjcf/humanoid.xml"
+expect_error "missing mjcf" "nothere.xml" "$hbal" info "$tmp/nothere.xml"
+expect_error "malformed mjcf" "Line number=3" "$hbal" info "$tmp/broken.xml"
+expect_error "unknown body" "left_hoof" "$hbal" info "$model" --contacts left_hoof
+expect_error "unknown body lists names" "left_foot" "$hbal" info "$model" --contacts left_hoof
+expect_error "unknown pose" "crouch" "$hbal" info "$model" --contacts left_foot --pose crouch
+expect_error "no box sole" "box" "$hbal" info "$model" --contacts left_hand
+exit $fail

@@ -1,0 +1,242 @@
+#include "model/constrained_dynamics.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+#include <string>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <gtest/gtest.h>
+
+#include "model/robot.h"
+#include "model/tangent.h"
+#include "test_paths.h"
+
+namespace hbal {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+VectorXd RandomVector(int size, double scale, std::mt19937& rng) {
+  std::normal_distribution<double> normal(0.0, scale);
+  VectorXd v(size);
+  for (int i = 0; i < size; ++i) v[i] = normal(rng);
+  return v;
+}
+
+class ConstrainedDynamicsTest : public ::testing::Test {
+ protected:
+  ConstrainedDynamicsTest() : robot_(Robot::Load(testing::HumanoidPath())) {
+    both_feet_ = robot_.BodyIds({"left_foot", "right_foot"});
+    upright_ = robot_.PoseQpos("upright");
+  }
+  // the upright pose and two poses around it, for properties that hold at any pose
+  std::vector<VectorXd> Poses() {
+    std::mt19937 rng(7);
+    std::vector<VectorXd> poses = {upright_};
+    for (int i = 0; i < 2; ++i) {
+      poses.push_back(IntegratePose(robot_.model(), upright_, RandomVector(38, 0.1, rng)));
+    }
+    return poses;
+  }
+  ConstrainedDynamics Dynamics(const VectorXd& qpos, const VectorXd& qvel,
+                               const std::vector<int>& bodies) {
+    return ComputeConstrainedDynamics(robot_.model(), robot_.data(), qpos, qvel, bodies);
+  }
+
+  Robot robot_;
+  std::vector<int> both_feet_;
+  VectorXd upright_;
+};
+
+TEST_F(ConstrainedDynamicsTest, PhiIsSymmetricPsdAndAnnihilatesTheContacts) {
+  for (const VectorXd& qpos : Poses()) {
+    ConstrainedDynamics dyn = Dynamics(qpos, VectorXd::Zero(38), both_feet_);
+    EXPECT_EQ((dyn.Phi - dyn.Phi.transpose()).norm(), 0.0);
+    Eigen::SelfAdjointEigenSolver<MatrixXd> eigen(dyn.Phi);
+    double largest = eigen.eigenvalues().maxCoeff();
+    // round-off of Φ is about 1e-16 times its largest entries
+    EXPECT_GE(eigen.eigenvalues().minCoeff(), -1e-12 * largest);
+    // J_C Φ = 0 (eq. 7), relative to |J_C| |Φ|
+    double relative = (dyn.Jc * dyn.Phi).norm() / (dyn.Jc.norm() * dyn.Phi.norm());
+    EXPECT_LE(relative, 1e-9);
+  }
+}
+
+int ZeroEigenvalues(const MatrixXd& phi) {
+  Eigen::SelfAdjointEigenSolver<MatrixXd> eigen(phi, Eigen::EigenvaluesOnly);
+  const VectorXd& values = eigen.eigenvalues();
+  return static_cast<int>((values.array() <= 1e-9 * values.maxCoeff()).count());
+}
+
+TEST_F(ConstrainedDynamicsTest, ZeroEigenvaluesAreSixPerFoot) {
+  std::vector<int> left_foot = robot_.BodyIds({"left_foot"});
+  for (const VectorXd& qpos : Poses()) {
+    EXPECT_EQ(ZeroEigenvalues(Dynamics(qpos, VectorXd::Zero(38), both_feet_).Phi), 12);
+    EXPECT_EQ(ZeroEigenvalues(Dynamics(qpos, VectorXd::Zero(38), left_foot).Phi), 6);
+    EXPECT_EQ(ZeroEigenvalues(Dynamics(qpos, VectorXd::Zero(38), {}).Phi), 0);
+    EXPECT_EQ(SymmetricRank(Dynamics(qpos, VectorXd::Zero(38), both_feet_).Phi), 26);
+  }
+}
+
+TEST_F(ConstrainedDynamicsTest, EquationSevenKeepsTheFeetOnTheGround) {
+  std::mt19937 rng(11);
+  for (const VectorXd& qpos : Poses()) {
+    for (int trial = 0; trial < 5; ++trial) {
+      VectorXd qvel = RandomVector(38, 0.5, rng);
+      VectorXd tau = RandomVector(32, 20.0, rng);
+      ConstrainedDynamics dyn = Dynamics(qpos, qvel, both_feet_);
+      VectorXd qacc = dyn.Acceleration(tau);
+      // eq. (6): J_C θ̈ + J̇_C θ̇ = 0, relative to the size of either term
+      double scale = dyn.Jc.norm() * qacc.norm() + dyn.Jcdot_qvel.norm();
+      EXPECT_LE((dyn.Jc * qacc + dyn.Jcdot_qvel).norm(), 1e-8 * scale);
+    }
+  }
+}
+
+TEST_F(ConstrainedDynamicsTest, ContactJacobianRateIsTheFootAccelerationAtZeroQacc) {
+  // along θ(t) = θ ⊕ t θ̇ the generalized acceleration is zero, so the foot's acceleration
+  // there is J̇_C θ̇: its position by a second difference, its angular acceleration from mujoco
+  const mjModel* m = robot_.model();
+  mjData* d = robot_.data();
+  std::mt19937 rng(3);
+  VectorXd qvel = RandomVector(38, 0.5, rng);
+  ConstrainedDynamics dyn = Dynamics(upright_, qvel, both_feet_);
+  double scale = dyn.Jcdot_qvel.norm();
+  const double h = 1e-4;
+  for (int i = 0; i < 2; ++i) {
+    int foot = both_feet_[i];
+    Eigen::Vector3d position[3];
+    for (int s = -1; s <= 1; ++s) {
+      Eigen::Map<VectorXd>(d->qpos, 39) = IntegratePose(m, upright_, qvel, s * h);
+      mj_kinematics(m, d);
+      position[s + 1] = Eigen::Map<Eigen::Vector3d>(d->xpos + 3 * foot);
+    }
+    Eigen::Vector3d linear = (position[0] - 2 * position[1] + position[2]) / (h * h);
+    // the second difference errs by about h² times the fourth derivative plus 4e-16 / h²,
+    // near 1e-7 relative: 1e-5 leaves margin
+    EXPECT_LE((dyn.Jcdot_qvel.segment<3>(6 * i) - linear).norm(), 1e-5 * scale)
+        << dyn.Jcdot_qvel.segment<3>(6 * i).transpose() << " vs " << linear.transpose();
+
+    // mujoco's body acceleration with qacc = 0 and gravity off: its rotational part
+    MjModelPtr model(mj_copyModel(nullptr, m));
+    mju_zero3(model->opt.gravity);
+    MjDataPtr data(mj_makeData(model.get()));
+    Eigen::Map<VectorXd>(data->qpos, 39) = upright_;
+    Eigen::Map<VectorXd>(data->qvel, 38) = qvel;
+    mj_forward(model.get(), data.get());
+    mju_zero(data->qacc, 38);
+    mj_rnePostConstraint(model.get(), data.get());
+    double acc[6];  // rotational, then translational
+    mj_objectAcceleration(model.get(), data.get(), mjOBJ_BODY, foot, acc, 0);
+    // the central difference of J_C errs by about (1e-6)² relative: 1e-6 is ample
+    EXPECT_LE((dyn.Jcdot_qvel.segment<3>(6 * i + 3) - Eigen::Map<Eigen::Vector3d>(acc)).norm(),
+              1e-6 * scale);
+  }
+}
+
+// the humanoid with both feet welded to the world by stiff weld equalities, contacts off
+class WeldedHumanoid {
+ public:
+  WeldedHumanoid(const Robot& robot, const VectorXd& qpos, const std::vector<int>& feet) {
+    // mujoco resolves an include relative to the including file's folder
+    std::string folder = ::testing::TempDir();
+    std::string include = std::filesystem::relative(testing::HumanoidPath(), folder).string();
+    std::string xml = "<mujoco><include file=\"" + include +
+                      "\"/><option><flag contact=\"disable\"/></option><equality>";
+    for (int foot : feet) {
+      // the stiffest impedance mujoco allows; solref is irrelevant at zero error
+      xml += "<weld body1=\"" + robot.BodyName(foot) +
+             "\" solimp=\"0.9999 0.9999 0.001\" solref=\"0.002 1\"/>";
+    }
+    xml += "</equality></mujoco>";
+    std::string path = folder + "/welded_humanoid.xml";
+    std::ofstream(path) << xml;
+    robot_ = std::make_unique<Robot>(Robot::Load(path));
+    std::remove(path.c_str());
+    mjModel* m = robot_->mutable_model();
+    mjData* d = robot_->data();
+    // weld each foot where it is at qpos: relpose = the world's pose in the foot frame
+    Eigen::Map<VectorXd>(d->qpos, m->nq) = qpos;
+    mj_kinematics(m, d);
+    for (int e = 0; e < m->neq; ++e) {
+      int foot = m->eq_obj1id[e];
+      mjtNum* data = m->eq_data + e * mjNEQDATA;
+      mju_zero3(data);
+      mjtNum quat[4], pos[3];
+      mju_negQuat(quat, d->xquat + 4 * foot);
+      mju_rotVecQuat(pos, d->xpos + 3 * foot, quat);
+      mju_scl3(data + 3, pos, -1);
+      mju_copy4(data + 6, quat);
+    }
+  }
+  // mujoco's forward dynamics at (qpos, qvel) with ctrl = tau
+  VectorXd Acceleration(const VectorXd& qpos, const VectorXd& qvel, const VectorXd& tau,
+                        double* weld_error) {
+    const mjModel* m = robot_->model();
+    mjData* d = robot_->data();
+    Eigen::Map<VectorXd>(d->qpos, m->nq) = qpos;
+    Eigen::Map<VectorXd>(d->qvel, m->nv) = qvel;
+    Eigen::Map<VectorXd>(d->ctrl, m->nu) = tau;
+    mj_forward(m, d);
+    *weld_error = Eigen::Map<VectorXd>(d->efc_pos, d->nefc).norm();
+    return Eigen::Map<VectorXd>(d->qacc, m->nv);
+  }
+
+ private:
+  std::unique_ptr<Robot> robot_;
+};
+
+TEST_F(ConstrainedDynamicsTest, EquationSevenMatchesMujocoWithWeldedFeetAtRest) {
+  std::mt19937 rng(5);
+  for (const VectorXd& qpos : Poses()) {
+    WeldedHumanoid welded(robot_, qpos, both_feet_);
+    for (int trial = 0; trial < 5; ++trial) {
+      VectorXd tau = RandomVector(32, 20.0, rng);
+      ConstrainedDynamics dyn = Dynamics(qpos, VectorXd::Zero(38), both_feet_);
+      double weld_error;
+      VectorXd mujoco = welded.Acceleration(qpos, VectorXd::Zero(38), tau, &weld_error);
+      ASSERT_LE(weld_error, 1e-12);
+      // mujoco's welds are soft: at impedance d = 0.9999, the stiffest it allows, the
+      // constraint force falls short by about (1 - d)/d = 1e-4 of what a rigid weld needs.
+      // measured: at most 8e-5 of |θ̈|; 5e-4 bounds it with margin.
+      VectorXd ours = dyn.Acceleration(tau);
+      EXPECT_LE((mujoco - ours).norm(), 5e-4 * ours.norm())
+          << "mujoco " << mujoco.transpose() << "\nours " << ours.transpose();
+    }
+  }
+}
+
+TEST_F(ConstrainedDynamicsTest, WeldedMujocoInMotionOmitsTheJacobianRateTerm) {
+  // mujoco's equality constraints ask J θ̈ = a_ref, with a_ref from the constraint's position
+  // and velocity errors only; the J̇θ̇ term of eq. (6) is left to that stabilisation. so in
+  // motion mujoco's θ̈ is eq. (7) without the J̇θ̇ part of φ, up to the soft-weld error above.
+  std::mt19937 rng(9);
+  for (const VectorXd& qpos : Poses()) {
+    WeldedHumanoid welded(robot_, qpos, both_feet_);
+    ConstrainedDynamics at_rest = Dynamics(qpos, VectorXd::Zero(38), both_feet_);
+    const MatrixXd& jc = at_rest.Jc;
+    for (int trial = 0; trial < 3; ++trial) {
+      // a velocity the welds allow (J_C θ̇ = 0), so mujoco's reference acceleration is zero
+      VectorXd raw = RandomVector(38, 0.5, rng);
+      VectorXd qvel = raw - jc.transpose() * (jc * jc.transpose()).ldlt().solve(jc * raw);
+      VectorXd tau = RandomVector(32, 2.0, rng);
+      ConstrainedDynamics dyn = Dynamics(qpos, qvel, both_feet_);
+      double weld_error;
+      VectorXd mujoco = welded.Acceleration(qpos, qvel, tau, &weld_error);
+      VectorXd ours = dyn.Acceleration(tau);
+      MatrixXd x = dyn.M.llt().solve(dyn.Jc.transpose());
+      VectorXd rate_term = -x * (dyn.Jc * x).llt().solve(dyn.Jcdot_qvel);
+      EXPECT_LE((mujoco - (ours - rate_term)).norm(), 1e-3 * ours.norm());
+      EXPECT_GE((mujoco - ours).norm(), 0.5 * rate_term.norm());
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hbal

@@ -1,0 +1,86 @@
+#include "model/holding_torque.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "model/robot.h"
+#include "model/sole.h"
+#include "test_paths.h"
+
+namespace hbal {
+namespace {
+
+using Eigen::VectorXd;
+
+class HoldingTorqueTest : public ::testing::Test {
+ protected:
+  HoldingTorqueTest() : robot_(Robot::Load(testing::HumanoidPath())) {
+    both_feet_ = robot_.BodyIds({"left_foot", "right_foot"});
+    upright_ = robot_.PoseQpos("upright");
+  }
+  Robot robot_;
+  std::vector<int> both_feet_;
+  VectorXd upright_;
+};
+
+TEST_F(HoldingTorqueTest, SatisfiesEquationEightAndCarriesTheWeight) {
+  ContactTorque hold =
+      ComputeHoldingTorque(robot_.model(), robot_.data(), upright_, both_feet_);
+  // eq. (8) holds exactly by construction; 1e-9 rad/s² is round-off
+  EXPECT_LE(hold.acceleration_residual, 1e-9);
+  double weight = robot_.TotalMass() * 9.81;
+  double vertical = 0;
+  for (int c = 0; c < hold.corner_forces.size() / 3; ++c) vertical += hold.corner_forces[3 * c + 2];
+  EXPECT_NEAR(vertical, weight, 1e-6 * weight);
+  EXPECT_TRUE(hold.FloorCanHold()) << "min corner fz " << hold.min_normal_force
+                                   << ", friction ratio " << hold.max_friction_ratio;
+}
+
+TEST_F(HoldingTorqueTest, ReportsWhenOneFootCannotHoldTheUprightPose) {
+  // on the left foot alone the com of the symmetric pose is beside the sole: the corner
+  // forces that hold it must pull on the inner edge, which a floor cannot do
+  ContactTorque hold = ComputeHoldingTorque(robot_.model(), robot_.data(), upright_,
+                                            robot_.BodyIds({"left_foot"}));
+  EXPECT_LE(hold.acceleration_residual, 1e-9);
+  EXPECT_LT(hold.min_normal_force, 0);
+  EXPECT_FALSE(hold.FloorCanHold());
+}
+
+TEST_F(HoldingTorqueTest, MujocoBarelyAcceleratesOnTheFloorUnderTauZero) {
+  ContactTorque hold =
+      ComputeHoldingTorque(robot_.model(), robot_.data(), upright_, both_feet_);
+  const mjModel* m = robot_.model();
+  mjData* d = robot_.data();
+  mj_resetData(m, d);
+  Eigen::Map<VectorXd>(d->qpos, m->nq) = upright_;
+  Eigen::Map<VectorXd>(d->ctrl, m->nu) = hold.tau;
+  mj_forward(m, d);
+  ASSERT_EQ(d->ncon, 8);
+  // mujoco's soft contacts share the load among the eight corners by their own rule, not by
+  // ours, and the keyframe height is settled to 1 µm; what remains is a small acceleration
+  double largest = Eigen::Map<VectorXd>(d->qacc, m->nv).cwiseAbs().maxCoeff();
+  EXPECT_LE(largest, 0.05) << "rad/s² or m/s²";
+}
+
+TEST_F(HoldingTorqueTest, OpenLoopHoldForATenthOfASecondMovesNoJointMuch) {
+  ContactTorque hold =
+      ComputeHoldingTorque(robot_.model(), robot_.data(), upright_, both_feet_);
+  const mjModel* m = robot_.model();
+  mjData* d = robot_.data();
+  mj_resetData(m, d);
+  Eigen::Map<VectorXd>(d->qpos, m->nq) = upright_;
+  for (int step = 0; step < 100; ++step) {
+    Eigen::Map<VectorXd>(d->ctrl, m->nu) = hold.tau;
+    mj_step(m, d);
+  }
+  VectorXd dq(m->nv);
+  mj_differentiatePos(m, dq.data(), 1.0, upright_.data(), d->qpos);
+  // with the small residual acceleration a above, |Δθ| ≈ a t² / 2 ≤ 2.5e-4 over 0.1 s;
+  // 1e-3 rad (0.06°) leaves room for the contacts settling
+  EXPECT_LE(dq.tail(32).cwiseAbs().maxCoeff(), 1e-3) << "rad";
+  EXPECT_LE(dq.head(3).norm(), 1e-3) << "m";
+}
+
+}  // namespace
+}  // namespace hbal
