@@ -9,9 +9,19 @@ add_library(hbal_model
 target_include_directories(hbal_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hbal_model PUBLIC mujoco::mujoco Eigen3::Eigen)
 
+add_library(hbal_reduction
+  reduction/linearization.cc
+  reduction/mode_selection.cc
+  reduction/model_io.cc
+  reduction/reduced_model.cc
+  reduction/sampled_terms.cc)
+target_link_libraries(hbal_reduction PUBLIC hbal_model PRIVATE nlohmann_json::nlohmann_json)
+
 add_executable(hbal
+  cli/derive_command.cc
   cli/info_command.cc
   cli/main.cc
+  cli/modes_command.cc
   cli/names.cc)
-target_link_libraries(hbal PRIVATE hbal_model CLI11::CLI11)
+target_link_libraries(hbal PRIVATE hbal_reduction CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(hbal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -18,3 +18,9 @@ add_test(NAME cli.info COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/info_test.sh $<TA
          ${HBAL_SOURCE_DIR})
 add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh
          $<TARGET_FILE:hbal> ${HBAL_SOURCE_DIR})
+
+hbal_test(mode_selection_test reduction/mode_selection_test.cc hbal_reduction)
+hbal_test(linearization_test reduction/linearization_test.cc hbal_reduction)
+hbal_test(reduced_model_test reduction/reduced_model_test.cc hbal_reduction)
+add_test(NAME cli.derive COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/derive_test.sh
+         $<TARGET_FILE:hbal> ${HBAL_SOURCE_DIR})

@@ -4,13 +4,17 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/derive_command.h"
 #include "cli/info_command.h"
+#include "cli/modes_command.h"
 #include "model/error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"hbal: simplified dynamics and balance control of humanoid robots (Yamane)"};
   app.require_subcommand(1);
   hbal::AddInfoCommand(app);
+  hbal::AddDeriveCommand(app);
+  hbal::AddModesCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

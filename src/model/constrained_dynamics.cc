@@ -96,7 +96,8 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
     Eigen::MatrixXd x = m_llt.solve(dyn.Jc.transpose());  // M⁻¹ J_Cᵀ
     Eigen::LLT<Eigen::MatrixXd> a_llt(dyn.Jc * x);         // J_C M⁻¹ J_Cᵀ
     if (a_llt.info() != Eigen::Success) {
-      throw Error("dynamics: the contact constraints are not independent");
+      throw Error("dynamics: the contact constraints are not independent at this pose "
+                  "(J_C is rank-deficient)");
     }
     dyn.Phi = m_inv - x * a_llt.solve(x.transpose());
     if (all) dyn.phi = -x * a_llt.solve(dyn.Jcdot_qvel);

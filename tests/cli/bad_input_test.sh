@@ -31,4 +31,25 @@ expect_error "unknown body" "left_hoof" "$hbal" info "$model" --contacts left_ho
 expect_error "unknown body lists names" "left_foot" "$hbal" info "$model" --contacts left_hoof
 expect_error "unknown pose" "crouch" "$hbal" info "$model" --contacts left_foot --pose crouch
 expect_error "no box sole" "box" "$hbal" info "$model" --contacts left_hand
+
+# derive and modes
+feet=left_foot,right_foot
+out="$tmp/model.json"
+expect_error "k = 0" "1..26" "$hbal" derive "$model" --pose upright --contacts $feet --order 0 -o "$out"
+expect_error "k > rank" "1..26" "$hbal" derive "$model" --pose upright --contacts $feet --order 27 -o "$out"
+expect_error "derive unknown pose" "crouch" "$hbal" derive "$model" --pose crouch --contacts $feet -k 2 -o "$out"
+expect_error "derive unknown body" "left_hoof" "$hbal" derive "$model" --contacts left_hoof -k 2 -o "$out"
+printf '[0, 0, 0.84]' > "$tmp/short.json"
+expect_error "qpos file too short" "short.json" "$hbal" derive "$model" --qpos-file "$tmp/short.json" --contacts $feet -k 2 -o "$out"
+python3 -c "import sys; print('[' + ', '.join(['NaN'] + ['0'] * 38) + ']')" > "$tmp/nan.json"
+expect_error "qpos file with NaN" "nan.json" "$hbal" derive "$model" --qpos-file "$tmp/nan.json" --contacts $feet -k 2 -o "$out"
+python3 -c "import sys; print('[' + ', '.join(['null'] + ['0'] * 38) + ']')" > "$tmp/null.json"
+expect_error "qpos file with null" "entry 0" "$hbal" derive "$model" --qpos-file "$tmp/null.json" --contacts $feet -k 2 -o "$out"
+expect_error "odd sample count" "samples" "$hbal" derive "$model" --pose upright --contacts $feet -k 2 --samples 5 -o "$out"
+if [ -e "$out" ] || ls "$tmp"/model.json.tmp >/dev/null 2>&1; then
+  echo "FAIL a failed derive left $out behind"; fail=1
+fi
+expect_error "modes missing file" "nothere.json" "$hbal" modes "$tmp/nothere.json"
+printf '{"mjcf": "x.xml"}' > "$tmp/partial.json"
+expect_error "modes partial file" "contacts" "$hbal" modes "$tmp/partial.json"
 exit $fail

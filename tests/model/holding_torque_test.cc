@@ -58,9 +58,10 @@ TEST_F(HoldingTorqueTest, MujocoBarelyAcceleratesOnTheFloorUnderTauZero) {
   mj_forward(m, d);
   ASSERT_EQ(d->ncon, 8);
   // mujoco's soft contacts share the load among the eight corners by their own rule, not by
-  // ours, and the keyframe height is settled to 1 µm; what remains is a small acceleration
+  // ours, and the keyframe height is settled to 1 µm (0.18 N of 589 N left over); measured
+  // 0.004 rad/s² at most, bound 0.02
   double largest = Eigen::Map<VectorXd>(d->qacc, m->nv).cwiseAbs().maxCoeff();
-  EXPECT_LE(largest, 0.05) << "rad/s² or m/s²";
+  EXPECT_LE(largest, 0.02) << "rad/s² or m/s²";
 }
 
 TEST_F(HoldingTorqueTest, OpenLoopHoldForATenthOfASecondMovesNoJointMuch) {
@@ -76,10 +77,10 @@ TEST_F(HoldingTorqueTest, OpenLoopHoldForATenthOfASecondMovesNoJointMuch) {
   }
   VectorXd dq(m->nv);
   mj_differentiatePos(m, dq.data(), 1.0, upright_.data(), d->qpos);
-  // with the small residual acceleration a above, |Δθ| ≈ a t² / 2 ≤ 2.5e-4 over 0.1 s;
-  // 1e-3 rad (0.06°) leaves room for the contacts settling
-  EXPECT_LE(dq.tail(32).cwiseAbs().maxCoeff(), 1e-3) << "rad";
-  EXPECT_LE(dq.head(3).norm(), 1e-3) << "m";
+  // with the residual acceleration a ≤ 0.02 above, |Δθ| ≈ a t² / 2 ≤ 1e-4 over 0.1 s.
+  // measured 1.8e-6 rad and 1e-7 m. (open loop the pose is unstable: by 1 s it falls)
+  EXPECT_LE(dq.tail(32).cwiseAbs().maxCoeff(), 1e-4) << "rad";
+  EXPECT_LE(dq.head(3).norm(), 1e-5) << "m";
 }
 
 }  // namespace

@@ -1,0 +1,55 @@
+#include "cli/modes_command.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "reduction/model_io.h"
+#include "reduction/reduced_model.h"
+
+namespace hbal {
+namespace {
+
+constexpr int kTopJoints = 4;
+
+struct ModesArgs {
+  std::string model;
+};
+
+void RunModes(const ModesArgs& args) {
+  ReducedModel model = LoadReducedModel(args.model);
+  std::printf("model %s: k %d, rank %d, contacts", args.model.c_str(), model.k, model.rank);
+  for (const std::string& name : model.contacts) std::printf(" %s", name.c_str());
+  std::printf("\n");
+  for (int i = 0; i < model.k; ++i) {
+    Eigen::Vector3d com = model.com_directions.col(i);
+    Eigen::Vector3d unit = com.norm() > 0 ? Eigen::Vector3d(com.normalized()) : com;
+    std::printf("mode %d: sigma %.6g (inertia %.4g), com %.4f m per unit q along (%+.3f %+.3f %+.3f)\n",
+                i + 1, model.Sigma[i], 1.0 / model.Sigma[i], com.norm(), unit.x(), unit.y(),
+                unit.z());
+    Eigen::VectorXd column = model.U.col(i);
+    std::vector<int> order(column.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(),
+              [&](int a, int b) { return std::abs(column[a]) > std::abs(column[b]); });
+    std::printf("  largest components:");
+    for (int j = 0; j < kTopJoints && j < static_cast<int>(order.size()); ++j) {
+      std::printf(" %s %+.3f", model.dof_names[order[j]].c_str(), column[order[j]]);
+    }
+    std::printf("\n");
+  }
+}
+
+}  // namespace
+
+void AddModesCommand(CLI::App& app) {
+  auto args = std::make_shared<ModesArgs>();
+  CLI::App* modes = app.add_subcommand("modes", "print what each mode of MODEL.json does");
+  modes->add_option("model", args->model, "MODEL.json written by hbal derive")->required();
+  modes->callback([args] { RunModes(*args); });
+}
+
+}  // namespace hbal

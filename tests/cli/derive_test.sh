@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# hbal derive writes MODEL.json with the keys of the format, and hbal modes reads it back.
+set -u
+hbal=$1
+repo=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+"$hbal" derive "$repo/mjcf/humanoid.xml" --pose upright --contacts left_foot,right_foot \
+  --order 5 -o "$tmp/model.json" || { echo "derive failed"; exit 1; }
+python3 - "$tmp/model.json" <<'PY' || exit 1
+import json, sys
+m = json.load(open(sys.argv[1]))
+keys = ["mjcf", "contacts", "qpos0", "tau0", "nv", "rank", "singular_values", "k", "Sigma", "U",
+        "G", "C", "A", "B", "sampling"]
+missing = [k for k in keys if k not in m]
+assert not missing, f"missing keys {missing}"
+assert m["nv"] == 38 and m["rank"] == 26 and m["k"] == 5
+assert len(m["qpos0"]) == 39 and len(m["tau0"]) == 32 and len(m["singular_values"]) == 38
+assert len(m["U"]) == 38 and all(len(row) == 5 for row in m["U"])
+assert len(m["A"]) == 10 and len(m["B"]) == 10 and len(m["B"][0]) == 5
+for key in ["N", "magnitude", "seed", "G_fit_residual"]:
+    assert key in m["sampling"], key
+print("model.json ok")
+PY
+modes=$("$hbal" modes "$tmp/model.json") || { echo "modes failed"; exit 1; }
+echo "$modes"
+[ "$(grep -c '^mode ' <<<"$modes")" -eq 5 ] || { echo "expected 5 modes"; exit 1; }
+# mode 1 moves the com along x, mode 2 along y (the unit direction's component above 0.9)
+grep -E '^mode 1:.*along \([+-]0\.9[0-9]{2} ' <<<"$modes" >/dev/null || { echo "mode 1 not along x"; exit 1; }
+grep -E '^mode 2:.*along \([+-]0\.[0-9]{3} [+-](0\.9[0-9]{2}|1\.000) ' <<<"$modes" >/dev/null || {
+  echo "mode 2 not along y"; exit 1; }
+# the same command gives the same file: deterministic
+"$hbal" derive "$repo/mjcf/humanoid.xml" --pose upright --contacts left_foot,right_foot \
+  --order 5 -o "$tmp/again.json" >/dev/null
+cmp -s "$tmp/model.json" "$tmp/again.json" || { echo "derive is not deterministic"; exit 1; }
+echo "ok"

@@ -1,0 +1,245 @@
+#include "reduction/reduced_model.h"
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include "model/error.h"
+#include "model/robot.h"
+#include "model/sole.h"
+#include "model/tangent.h"
+#include "reduction/model_io.h"
+#include "test_paths.h"
+
+namespace hbal {
+namespace {
+
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+DeriveOptions BothFeet(int k) {
+  DeriveOptions options;
+  options.contacts = {"left_foot", "right_foot"};
+  options.order = k;
+  return options;
+}
+
+class ReducedModelTest : public ::testing::Test {
+ protected:
+  ReducedModelTest() : robot_(Robot::Load(testing::HumanoidPath())) {
+    upright_ = robot_.PoseQpos("upright");
+  }
+  ReducedModel Derive(const DeriveOptions& options) {
+    return DeriveReducedModel(robot_, upright_, options);
+  }
+  Robot robot_;
+  VectorXd upright_;
+};
+
+TEST_F(ReducedModelTest, SampledAndAnalyticStiffnessAgree) {
+  for (int k : {2, 5, 8}) {
+    ReducedModel model = Derive(BothFeet(k));
+    // the ± sample pairs cancel the second-order terms; what remains is third order in the
+    // 0.01 sample magnitude and the ik's curvature: we ask for 1 %, and measure about 1e-4
+    EXPECT_LE(model.G_relative_difference, 0.01) << "k " << k;
+    EXPECT_LE(model.G_fit_residual, 0.01) << "k " << k;
+  }
+}
+
+TEST_F(ReducedModelTest, DampingIsZeroForTheUndampedRobot) {
+  ReducedModel model = Derive(BothFeet(5));
+  // Σ̂Ĉ is the damping rate Ĉ adds to each mode, in 1/s; the modes' own rates are about
+  // 3/s. coriolis and J̇θ̇ are quadratic in θ̇, so nothing linear remains but round-off
+  EXPECT_LE((model.Sigma.asDiagonal() * model.C_sampled).norm(), 1e-6);
+  EXPECT_LE((model.Sigma.asDiagonal() * model.C_analytic).norm(), 1e-6);
+}
+
+TEST_F(ReducedModelTest, JointDampingAppearsInCHatBothWays) {
+  // the same robot with 2 N·m·s/rad of damping at every hinge: Ĉ must see it
+  for (int dof = 6; dof < 38; ++dof) robot_.mutable_model()->dof_damping[dof] = 2.0;
+  ReducedModel model = Derive(BothFeet(5));
+  double rate = (model.Sigma.asDiagonal() * model.C_analytic).norm();
+  EXPECT_GE(rate, 0.1);
+  EXPECT_LE((model.C_sampled - model.C_analytic).norm(), 0.01 * model.C_analytic.norm());
+}
+
+TEST_F(ReducedModelTest, OneModeModelIsAnUnstablePendulum) {
+  ReducedModel model = Derive(BothFeet(1));
+  // the com height above the soles
+  const mjModel* m = robot_.model();
+  mjData* d = robot_.data();
+  Eigen::Map<VectorXd>(d->qpos, m->nq) = upright_;
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  double sole_z = FindSole(m, d, robot_.BodyId("left_foot")).center.z();
+  double h_com = d->subtree_com[2] - sole_z;
+  double pendulum = std::sqrt(9.81 / h_com);
+  Eigen::EigenSolver<MatrixXd> eigen(model.A);
+  double pole = eigen.eigenvalues().real().maxCoeff();
+  // measured 3.13 1/s against sqrt(g/h) = 3.29 1/s (h = 0.905 m): 0.95, as distributed mass
+  // makes a pendulum slower than a point mass
+  EXPECT_GE(pole, 0.6 * pendulum);
+  EXPECT_LE(pole, 1.0 * pendulum);
+  EXPECT_LT(model.G(0, 0), 0);
+}
+
+TEST_F(ReducedModelTest, FirstModesLeanForwardThenLeft) {
+  ReducedModel model = Derive(BothFeet(8));
+  Eigen::Vector3d mode1 = model.com_directions.col(0).normalized();
+  Eigen::Vector3d mode2 = model.com_directions.col(1).normalized();
+  EXPECT_GT(std::abs(mode1.x()), 0.9) << mode1.transpose();
+  EXPECT_GT(std::abs(mode2.y()), 0.9) << mode2.transpose();
+}
+
+TEST_F(ReducedModelTest, StateSpaceHasTheFormOfEquationThree) {
+  ReducedModel model = Derive(BothFeet(5));
+  const int k = 5;
+  EXPECT_EQ(model.A.topLeftCorner(k, k).norm(), 0.0);
+  EXPECT_EQ((model.A.topRightCorner(k, k) - MatrixXd::Identity(k, k)).norm(), 0.0);
+  EXPECT_LE((model.A.bottomLeftCorner(k, k) + model.Sigma.asDiagonal() * model.G).norm(), 1e-12);
+  EXPECT_EQ(model.B.topRows(k).norm(), 0.0);
+  EXPECT_LE((model.B.bottomRows(k) - MatrixXd(model.Sigma.asDiagonal())).norm(), 1e-15);
+}
+
+TEST_F(ReducedModelTest, MappingsBetweenFullAndReducedModels) {
+  ReducedModel model = Derive(BothFeet(5));
+  const mjModel* m = robot_.model();
+  VectorXd q(5);
+  q << 0.02, -0.01, 0.03, 0.005, -0.02;
+  // eq. (16) after eq. (15) is the identity because ÛᵀÛ = 1
+  VectorXd back = model.ReducedCoordinates(m, model.FullPose(m, q));
+  EXPECT_LE((back - q).norm(), 1e-12);
+  // eq. (18): u = Ûᵀ Sᵀ δτ, with Sᵀ = [0; 1] for this robot's motors
+  VectorXd delta_tau = VectorXd::LinSpaced(32, -1.0, 1.0);
+  VectorXd expected = model.U.bottomRows(32).transpose() * delta_tau;
+  EXPECT_LE((model.ReducedInput(delta_tau) - expected).norm(), 1e-12);
+}
+
+TEST_F(ReducedModelTest, SameSeedSameModelOtherSeedCloseModel) {
+  ReducedModel a = Derive(BothFeet(5));
+  ReducedModel b = Derive(BothFeet(5));
+  EXPECT_EQ((a.G - b.G).norm(), 0.0);
+  EXPECT_EQ((a.A - b.A).norm(), 0.0);
+  DeriveOptions other = BothFeet(5);
+  other.sampling.seed = 99;
+  ReducedModel c = Derive(other);
+  EXPECT_GT((a.G - c.G).norm(), 0.0);
+  EXPECT_LE((a.G - c.G).norm(), 0.01 * a.G.norm());
+}
+
+TEST_F(ReducedModelTest, OneFootModelHasRankThirtyTwo) {
+  DeriveOptions options;
+  options.contacts = {"left_foot"};
+  options.order = 5;
+  ReducedModel model = Derive(options);
+  EXPECT_EQ(model.rank, 32);
+  EXPECT_EQ(model.singular_values.size(), 38);
+}
+
+TEST_F(ReducedModelTest, JsonRoundTripKeepsEveryField) {
+  ReducedModel model = Derive(BothFeet(5));
+  std::string path = ::testing::TempDir() + "/model_roundtrip.json";
+  SaveReducedModel(model, path);
+  ReducedModel loaded = LoadReducedModel(path);
+  std::remove(path.c_str());
+  EXPECT_EQ(loaded.mjcf, model.mjcf);
+  EXPECT_EQ(loaded.contacts, model.contacts);
+  EXPECT_EQ(loaded.k, 5);
+  EXPECT_EQ(loaded.rank, 26);
+  EXPECT_EQ(loaded.dof_names, model.dof_names);
+  EXPECT_EQ(loaded.sampling.seed, model.sampling.seed);
+  // nlohmann writes doubles with round-trip precision
+  EXPECT_EQ((loaded.qpos0 - model.qpos0).norm(), 0.0);
+  EXPECT_EQ((loaded.U - model.U).norm(), 0.0);
+  EXPECT_EQ((loaded.A - model.A).norm(), 0.0);
+  EXPECT_EQ((loaded.B - model.B).norm(), 0.0);
+  EXPECT_EQ((loaded.G - model.G).norm(), 0.0);
+  EXPECT_EQ((loaded.singular_values - model.singular_values).norm(), 0.0);
+}
+
+TEST_F(ReducedModelTest, LoaderNamesTheMissingKey) {
+  std::string path = ::testing::TempDir() + "/model_missing.json";
+  std::ofstream(path) << "{\"mjcf\": \"x.xml\", \"contacts\": []}";
+  try {
+    LoadReducedModel(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("qpos0"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+TEST_F(ReducedModelTest, BadQposIsAnError) {
+  EXPECT_THROW(DeriveReducedModel(robot_, VectorXd::Zero(38), BothFeet(2)), Error);
+  VectorXd nan_pose = upright_;
+  nan_pose[10] = std::nan("");
+  EXPECT_THROW(DeriveReducedModel(robot_, nan_pose, BothFeet(2)), Error);
+}
+
+// any humanoid: a small biped written here, with other names and no arms
+TEST(ReducedModelOtherRobotTest, DerivesForAnotherBiped) {
+  std::string path = ::testing::TempDir() + "/small_biped.xml";
+  std::ofstream(path) << R"(<mujoco>
+  <option timestep="0.001"/>
+  <worldbody>
+    <geom name="ground" type="plane" size="5 5 .1"/>
+    <body name="torso" pos="0 0 0.72">
+      <freejoint name="base"/>
+      <geom type="box" size=".1 .15 .2" pos="0 0 .2" mass="20"/>
+      <body name="lleg" pos="0 .1 0">
+        <joint name="lhip_y" axis="0 0 1"/><joint name="lhip_r" axis="1 0 0"/><joint name="lhip_p" axis="0 1 0"/>
+        <geom type="capsule" fromto="0 0 0 0 0 -.35" size=".04" mass="3"/>
+        <body name="lshank" pos="0 0 -.35">
+          <joint name="lknee" axis="0 1 0"/>
+          <geom type="capsule" fromto="0 0 0 0 0 -.3" size=".03" mass="2"/>
+          <body name="lsole" pos="0 0 -.35">
+            <joint name="lank_p" axis="0 1 0"/><joint name="lank_r" axis="1 0 0"/>
+            <geom type="box" size=".1 .05 .02" pos=".03 0 0" mass="1"/>
+          </body>
+        </body>
+      </body>
+      <body name="rleg" pos="0 -.1 0">
+        <joint name="rhip_y" axis="0 0 1"/><joint name="rhip_r" axis="1 0 0"/><joint name="rhip_p" axis="0 1 0"/>
+        <geom type="capsule" fromto="0 0 0 0 0 -.35" size=".04" mass="3"/>
+        <body name="rshank" pos="0 0 -.35">
+          <joint name="rknee" axis="0 1 0"/>
+          <geom type="capsule" fromto="0 0 0 0 0 -.3" size=".03" mass="2"/>
+          <body name="rsole" pos="0 0 -.35">
+            <joint name="rank_p" axis="0 1 0"/><joint name="rank_r" axis="1 0 0"/>
+            <geom type="box" size=".1 .05 .02" pos=".03 0 0" mass="1"/>
+          </body>
+        </body>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>
+    <motor joint="lhip_y"/><motor joint="lhip_r"/><motor joint="lhip_p"/><motor joint="lknee"/>
+    <motor joint="lank_p"/><motor joint="lank_r"/>
+    <motor joint="rhip_y"/><motor joint="rhip_r"/><motor joint="rhip_p"/><motor joint="rknee"/>
+    <motor joint="rank_p"/><motor joint="rank_r"/>
+  </actuator>
+  <keyframe>
+    <!-- knees bent: with straight knees each leg's jacobian is singular -->
+    <key name="bent" qpos="0 0 0.7 1 0 0 0  0 0 -0.2 0.4 -0.2 0  0 0 -0.2 0.4 -0.2 0"/>
+  </keyframe>
+</mujoco>)";
+  Robot robot = Robot::Load(path);
+  std::remove(path.c_str());
+  DeriveOptions options;
+  options.contacts = {"lsole", "rsole"};
+  options.order = 2;
+  ReducedModel model = DeriveReducedModel(robot, robot.PoseQpos("bent"), options);
+  // n = 18, two feet: 12 constraints, l = 6
+  EXPECT_EQ(model.nv, 18);
+  EXPECT_EQ(model.rank, 6);
+  EXPECT_LE(model.G_relative_difference, 0.01);
+  EXPECT_GT(std::abs(model.com_directions.col(0).normalized().x()), 0.9);
+}
+
+}  // namespace
+}  // namespace hbal
