@@ -1,27 +1,26 @@
-# one library per pipeline stage; a stage links only the stages before it.
-add_library(hbal_model
-  model/constrained_dynamics.cc
-  model/contact_ik.cc
-  model/holding_torque.cc
-  model/robot.cc
-  model/sole.cc
-  model/tangent.cc)
-target_include_directories(hbal_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hbal_model PUBLIC mujoco::mujoco Eigen3::Eigen)
+# one library per pipeline stage, its sources the .cc files of its folder; a stage links only
+# the stages before it.
+function(hbal_stage name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc)
+  add_library(hbal_${name} ${sources})
+  target_include_directories(hbal_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(hbal_${name} ${ARGN})
+endfunction()
 
-add_library(hbal_reduction
-  reduction/linearization.cc
-  reduction/mode_selection.cc
-  reduction/model_io.cc
-  reduction/reduced_model.cc
-  reduction/sampled_terms.cc)
-target_link_libraries(hbal_reduction PUBLIC hbal_model PRIVATE nlohmann_json::nlohmann_json)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
-add_executable(hbal
-  cli/derive_command.cc
-  cli/info_command.cc
-  cli/main.cc
-  cli/modes_command.cc
-  cli/names.cc)
-target_link_libraries(hbal PRIVATE hbal_reduction CLI11::CLI11 nlohmann_json::nlohmann_json)
+hbal_stage(model PUBLIC mujoco::mujoco Eigen3::Eigen)
+hbal_stage(reduction PUBLIC hbal_model PRIVATE nlohmann_json::nlohmann_json)
+hbal_stage(control PUBLIC hbal_reduction PRIVATE PkgConfig::IPOPT)
+hbal_stage(scenario PUBLIC hbal_control PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+# osmesa alone: mujoco's gl loader finds the library already in the process; no libGL
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+hbal_stage(render PUBLIC hbal_scenario PRIVATE PkgConfig::OSMESA PNG::PNG)
+
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
+add_executable(hbal ${cli_sources})
+target_link_libraries(hbal PRIVATE hbal_render CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(hbal PRIVATE HBAL_TOOLS_DIR="${HBAL_SOURCE_DIR}/tools")
 set_target_properties(hbal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

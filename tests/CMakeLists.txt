@@ -1,26 +1,31 @@
 include(GoogleTest)
 
-# hbal_test(NAME SOURCE LIBRARIES...): one gtest executable, its cases registered in ctest
-function(hbal_test name source)
+# every tests/STAGE/NAME_test.cc is a gtest executable linked with hbal_STAGE, its cases
+# registered in ctest one by one
+file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+foreach(source ${test_sources})
+  get_filename_component(name ${source} NAME_WE)
+  get_filename_component(folder ${source} DIRECTORY)
+  get_filename_component(stage ${folder} NAME)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE hbal_${stage} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE HBAL_SOURCE_DIR="${HBAL_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
-endfunction()
-
-hbal_test(robot_test model/robot_test.cc hbal_model)
-hbal_test(constrained_dynamics_test model/constrained_dynamics_test.cc hbal_model)
-hbal_test(holding_torque_test model/holding_torque_test.cc hbal_model)
+endforeach()
 
 # the command line: outputs and one-line errors
-add_test(NAME cli.info COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/info_test.sh $<TARGET_FILE:hbal>
-         ${HBAL_SOURCE_DIR})
-add_test(NAME cli.bad_input COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input_test.sh
-         $<TARGET_FILE:hbal> ${HBAL_SOURCE_DIR})
+foreach(script info bad_input derive run)
+  add_test(NAME cli.${script}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}_test.sh $<TARGET_FILE:hbal>
+                   ${HBAL_SOURCE_DIR})
+endforeach()
 
-hbal_test(mode_selection_test reduction/mode_selection_test.cc hbal_reduction)
-hbal_test(linearization_test reduction/linearization_test.cc hbal_reduction)
-hbal_test(reduced_model_test reduction/reduced_model_test.cc hbal_reduction)
-add_test(NAME cli.derive COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/derive_test.sh
-         $<TARGET_FILE:hbal> ${HBAL_SOURCE_DIR})
+# every scenario is a test: hbal check runs it and exits non-zero if an expectation fails
+file(GLOB scenario_files CONFIGURE_DEPENDS ${HBAL_SOURCE_DIR}/scenarios/*.yaml)
+foreach(file ${scenario_files})
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME scenario.${name}
+           COMMAND $<TARGET_FILE:hbal> check ${file} --out-root ${CMAKE_BINARY_DIR}/scenario_runs)
+  set_tests_properties(scenario.${name} PROPERTIES TIMEOUT 900)
+endforeach()

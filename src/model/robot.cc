@@ -34,7 +34,13 @@ void ThrowMujocoError(const char* message) {
 
 }  // namespace
 
-void InstallMujocoErrorHandler() { mju_user_error = ThrowMujocoError; }
+// warnings reach the caller through mjData.warning; mujoco would print them to stdout
+static void IgnoreMujocoWarning(const char*) {}
+
+void InstallMujocoErrorHandler() {
+  mju_user_error = ThrowMujocoError;
+  mju_user_warning = IgnoreMujocoWarning;
+}
 
 Robot::Robot(MjModelPtr model, std::string path)
     : model_(std::move(model)), data_(mj_makeData(model_.get())), path_(std::move(path)) {

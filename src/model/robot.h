@@ -58,7 +58,8 @@ class Robot {
   std::string path_;
 };
 
-// installs a mujoco error handler that throws Error instead of exiting the process
+// installs a mujoco error handler that throws Error instead of exiting the process, and a
+// silent warning handler (mjData.warning counts them)
 void InstallMujocoErrorHandler();
 
 }  // namespace hbal

@@ -1,0 +1,100 @@
+#include "control/balance_controller.h"
+
+#include <chrono>
+#include <utility>
+
+#include "model/constrained_dynamics.h"
+#include "model/sole.h"
+#include "model/tangent.h"
+
+namespace hbal {
+namespace {
+
+double MicrosecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+TorqueWeights WeightsOf(const ControlParameters& p) {
+  TorqueWeights weights;
+  weights.w_u = p.w_u;
+  weights.w_a = p.w_a;
+  weights.w_tau = p.w_tau;
+  weights.friction = p.friction;
+  weights.torque_limit = p.torque_limit;
+  return weights;
+}
+
+}  // namespace
+
+Eigen::MatrixXd LqrStateWeight(const ControlParameters& parameters, int k) {
+  Eigen::VectorXd diagonal(2 * k);
+  diagonal << Eigen::VectorXd::Constant(k, parameters.q_weight),
+      Eigen::VectorXd::Constant(k, parameters.qdot_weight);
+  return diagonal.asDiagonal();
+}
+
+Eigen::MatrixXd LqrInputWeight(const ControlParameters& parameters, int k) {
+  return Eigen::MatrixXd::Identity(k, k) * parameters.r_weight;
+}
+
+BalanceController::BalanceController(const Robot& robot, const ReducedModel& model,
+                                     const ControlParameters& parameters,
+                                     std::unique_ptr<QpSolver> solver)
+    : m_(robot.model()),
+      scratch_(robot.MakeData()),
+      model_(model),
+      parameters_(parameters),
+      contact_bodies_(robot.BodyIds(model.contacts)),
+      lqr_(LinearQuadraticRegulator(model.A, model.B, LqrStateWeight(parameters, model.k),
+                                    LqrInputWeight(parameters, model.k))),
+      observer_(model.A, model.B, robot.model()->opt.timestep, parameters.observer_poles[0],
+                parameters.observer_poles[1]),
+      optimizer_(model.input_map, model.tau0, WeightsOf(parameters), std::move(solver)),
+      w_c_(Eigen::VectorXd::Constant(model.contacts.size(), parameters.w_c)),
+      reference_(model.qpos0),
+      last_tau_(model.tau0) {}
+
+void BalanceController::Reset(const mjData* measured) {
+  Eigen::Map<const Eigen::VectorXd> qpos(measured->qpos, m_->nq);
+  observer_.Reset(model_.ReducedCoordinates(m_, qpos));
+}
+
+ControlStep BalanceController::Step(const mjData* measured) {
+  auto start = std::chrono::steady_clock::now();
+  Eigen::Map<const Eigen::VectorXd> qpos(measured->qpos, m_->nq);
+  Eigen::Map<const Eigen::VectorXd> qvel(measured->qvel, m_->nv);
+  ControlStep step;
+  step.y = model_.ReducedCoordinates(m_, qpos);  // eq. (16)
+  step.x_hat = observer_.Correct(step.y);
+  step.u_star = -lqr_.K * step.x_hat;
+
+  // eq. (31) with θ̇_ref = θ̈_ref = 0
+  Eigen::VectorXd qacc_star =
+      parameters_.kp * PoseDifference(m_, qpos, reference_) - parameters_.kd * qvel;
+
+  ConstrainedDynamics dyn =
+      ComputeConstrainedDynamics(m_, scratch_.get(), qpos, qvel, contact_bodies_);
+  std::vector<Sole> soles;
+  for (int body : contact_bodies_) soles.push_back(FindSole(m_, scratch_.get(), body));
+  TorqueProblemTerms terms{&dyn, CornerJacobian(m_, scratch_.get(), soles), step.u_star,
+                           qacc_star, w_c_};
+  auto qp_start = std::chrono::steady_clock::now();
+  TorqueSolution solution = optimizer_.Solve(terms);
+  step.qp_us = MicrosecondsSince(qp_start);
+  step.status = solution.status;
+  if (solution.status == QpStatus::kSolved) {
+    last_tau_ = solution.tau;
+    step.corner_forces = solution.corner_forces;
+  } else {
+    ++failed_solves_;
+  }
+  step.tau = last_tau_;
+  // the observer advances with the input actually applied, u = ÛᵀSᵀ(τ − τ₀) (eq. 18)
+  step.u_applied = model_.ReducedInput(step.tau - model_.tau0);
+  observer_.Predict(step.u_applied);
+  step.total_us = MicrosecondsSince(start);
+  return step;
+}
+
+}  // namespace hbal

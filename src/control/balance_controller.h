@@ -1,0 +1,78 @@
+// the controller of paper IV: every step, the observer estimates the reduced state from
+// measured joint positions, lqr gives u* = −K x̂, eq. (31) gives θ̈*, and the torque
+// optimisation turns both into joint torques.
+#ifndef HBAL_CONTROL_BALANCE_CONTROLLER_H_
+#define HBAL_CONTROL_BALANCE_CONTROLLER_H_
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+#include "control/control_defaults.h"
+#include "control/lqr.h"
+#include "control/observer.h"
+#include "control/qp.h"
+#include "control/torque_optimization.h"
+#include "model/robot.h"
+#include "reduction/reduced_model.h"
+
+namespace hbal {
+
+struct ControlStep {
+  Eigen::VectorXd tau;        // applied torques, nu
+  Eigen::VectorXd y;          // measured q = Ûᵀ(θ ⊖ θ₀), k
+  Eigen::VectorXd x_hat;      // the observer's (q̂, q̂̇) used for u*, 2k
+  Eigen::VectorXd u_star;     // −K x̂, k
+  Eigen::VectorXd u_applied;  // ÛᵀSᵀ(τ − τ₀) of the applied τ, k
+  Eigen::VectorXd corner_forces;  // the qp's expected corner forces (empty on failure)
+  QpStatus status = QpStatus::kFailed;
+  double qp_us = 0;           // wall time of the qp solve
+  double total_us = 0;        // wall time of the whole step
+};
+
+class BalanceController {
+ public:
+  // model: a reduced model of robot; the controller's contact bodies are the model's
+  BalanceController(const Robot& robot, const ReducedModel& model,
+                    const ControlParameters& parameters, std::unique_ptr<QpSolver> solver);
+
+  // starts the observer at the measured pose with zero velocity
+  void Reset(const mjData* measured);
+  // one control period from measured qpos, qvel; a failed qp keeps the last good torques
+  ControlStep Step(const mjData* measured);
+
+  // the stepping ramp changes the contact weights; default W_c for each contact
+  void set_contact_weights(const Eigen::VectorXd& w_c) { w_c_ = w_c; }
+  const Eigen::VectorXd& contact_weights() const { return w_c_; }
+  // the reference pose of eq. (31), θ₀ of the model unless set
+  void set_reference_pose(const Eigen::VectorXd& qpos) { reference_ = qpos; }
+
+  const ReducedModel& model() const { return model_; }
+  const LinearQuadraticRegulatorResult& lqr() const { return lqr_; }
+  const Observer& observer() const { return observer_; }
+  int failed_solves() const { return failed_solves_; }
+
+ private:
+  const mjModel* m_;
+  MjDataPtr scratch_;
+  ReducedModel model_;
+  ControlParameters parameters_;
+  std::vector<int> contact_bodies_;
+  LinearQuadraticRegulatorResult lqr_;
+  Observer observer_;
+  TorqueOptimizer optimizer_;
+  Eigen::VectorXd w_c_;
+  Eigen::VectorXd reference_;
+  Eigen::VectorXd last_tau_;
+  int failed_solves_ = 0;
+};
+
+// Q, R of eq. (33) from the parameters: diagonal, q block then q̇ block
+Eigen::MatrixXd LqrStateWeight(const ControlParameters& parameters, int k);
+Eigen::MatrixXd LqrInputWeight(const ControlParameters& parameters, int k);
+
+}  // namespace hbal
+
+#endif  // HBAL_CONTROL_BALANCE_CONTROLLER_H_

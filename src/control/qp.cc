@@ -1,0 +1,51 @@
+#include "control/qp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "model/error.h"
+
+namespace hbal {
+
+double QuadraticProgram::Violation(const Eigen::VectorXd& x) const {
+  double worst = 0;
+  if (A_eq.rows() > 0) worst = std::max(worst, (A_eq * x - b_eq).cwiseAbs().maxCoeff());
+  if (A_in.rows() > 0) worst = std::max(worst, (b_in - A_in * x).cwiseMax(0.0).maxCoeff());
+  if (lower.size() > 0) worst = std::max(worst, (lower - x).cwiseMax(0.0).maxCoeff());
+  if (upper.size() > 0) worst = std::max(worst, (x - upper).cwiseMax(0.0).maxCoeff());
+  return worst;
+}
+
+const char* QpStatusName(QpStatus status) {
+  switch (status) {
+    case QpStatus::kSolved:
+      return "solved";
+    case QpStatus::kInfeasible:
+      return "infeasible";
+    case QpStatus::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
+void ValidateQuadraticProgram(const QuadraticProgram& qp) {
+  const Eigen::Index n = qp.g.size();
+  auto size_error = [](const std::string& what) {
+    throw Error("qp: " + what + " has the wrong size");
+  };
+  if (qp.H.rows() != n || qp.H.cols() != n) size_error("H");
+  if (qp.A_eq.cols() != n && qp.A_eq.rows() > 0) size_error("A_eq");
+  if (qp.b_eq.size() != qp.A_eq.rows()) size_error("b_eq");
+  if (qp.A_in.cols() != n && qp.A_in.rows() > 0) size_error("A_in");
+  if (qp.b_in.size() != qp.A_in.rows()) size_error("b_in");
+  if (qp.lower.size() != n) size_error("lower");
+  if (qp.upper.size() != n) size_error("upper");
+  if (!qp.H.allFinite() || !qp.g.allFinite() || !qp.A_eq.allFinite() || !qp.b_eq.allFinite() ||
+      !qp.A_in.allFinite() || !qp.b_in.allFinite()) {
+    throw Error("qp: H, g, A or b holds NaN or infinity");
+  }
+  if (qp.lower.hasNaN() || qp.upper.hasNaN()) throw Error("qp: a bound is NaN");
+}
+
+}  // namespace hbal

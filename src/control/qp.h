@@ -1,0 +1,51 @@
+// a dense convex quadratic program and the interface its solvers implement.
+#ifndef HBAL_CONTROL_QP_H_
+#define HBAL_CONTROL_QP_H_
+
+#include <string>
+
+#include <Eigen/Core>
+
+namespace hbal {
+
+// minimise ½xᵀHx + gᵀx  subject to  A_eq x = b_eq,  A_in x ≥ b_in,  lower ≤ x ≤ upper
+// (±infinity for an absent bound). H is symmetric positive semidefinite.
+struct QuadraticProgram {
+  Eigen::MatrixXd H;
+  Eigen::VectorXd g;
+  Eigen::MatrixXd A_eq;
+  Eigen::VectorXd b_eq;
+  Eigen::MatrixXd A_in;
+  Eigen::VectorXd b_in;
+  Eigen::VectorXd lower, upper;
+
+  int variables() const { return static_cast<int>(g.size()); }
+  double Objective(const Eigen::VectorXd& x) const { return 0.5 * x.dot(H * x) + g.dot(x); }
+  // largest violation of any constraint at x (0 when feasible)
+  double Violation(const Eigen::VectorXd& x) const;
+};
+
+enum class QpStatus { kSolved, kInfeasible, kFailed };
+const char* QpStatusName(QpStatus status);
+
+struct QpSolution {
+  QpStatus status = QpStatus::kFailed;
+  Eigen::VectorXd x;  // only meaningful when solved
+  double objective = 0;
+  int iterations = 0;
+};
+
+class QpSolver {
+ public:
+  virtual ~QpSolver() = default;
+  virtual std::string name() const = 0;
+  // never returns kSolved with an x that violates a constraint by more than its tolerance
+  virtual QpSolution Solve(const QuadraticProgram& qp) = 0;
+};
+
+// throws Error when the sizes disagree or an entry is NaN
+void ValidateQuadraticProgram(const QuadraticProgram& qp);
+
+}  // namespace hbal
+
+#endif  // HBAL_CONTROL_QP_H_

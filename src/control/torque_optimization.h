@@ -1,0 +1,67 @@
+// the torque optimisation of paper IV-A (eqs. 29-32): from the reduced model's desired input u*
+// and the joints' desired accelerations θ̈* to joint torques, with contact force limits.
+#ifndef HBAL_CONTROL_TORQUE_OPTIMIZATION_H_
+#define HBAL_CONTROL_TORQUE_OPTIMIZATION_H_
+
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "control/qp.h"
+#include "model/constrained_dynamics.h"
+
+namespace hbal {
+
+struct TorqueWeights {
+  double w_u = 1;      // W_u (eq. 30)
+  double w_a = 1;      // W_a (eq. 32)
+  double w_tau = 0;    // W_τ (eq. 29)
+  double friction = 1;  // μ: |f_x|, |f_y| ≤ μ f_z at every sole corner
+  double torque_limit = std::numeric_limits<double>::infinity();  // |τ| bound, N·m
+};
+
+// the state-dependent terms at one control step
+struct TorqueProblemTerms {
+  const ConstrainedDynamics* dynamics;  // M, h, Sᵀ, J_C, J̇_C θ̇ at (θ, θ̇)
+  Eigen::MatrixXd corner_jacobian;      // J_p: 3 rows per sole corner, 4 corners per contact
+  Eigen::VectorXd u_star;               // u*, k
+  Eigen::VectorXd qacc_star;            // θ̈* (eq. 31), n
+  Eigen::VectorXd w_c;                  // W_c per contact body (the stepping ramp raises one)
+};
+
+struct TorqueSolution {
+  QpStatus status = QpStatus::kFailed;
+  Eigen::VectorXd tau;            // τ, nu
+  Eigen::VectorXd qacc;           // the θ̈ the solution expects
+  Eigen::VectorXd corner_forces;  // the expected contact forces, 3 per corner, world frame
+  double objective = 0;
+};
+
+// unknowns x = (θ̈, τ, f): minimise ½Z_u + ½Z_a + ½τᵀW_ττ + ½fᵀW_cf (eq. 29) with
+// u = ÛᵀSᵀ(τ − τ₀), subject to the equation of motion (4), M θ̈ + h = Sᵀτ + J_pᵀf, and the
+// contact constraint (6), J_Cθ̈ + J̇_Cθ̇ = 0, so that the expected forces are the ones that keep
+// the soles in place; every corner force in its friction pyramid with f_z ≥ 0, which puts the
+// centre of pressure inside each sole.
+class TorqueOptimizer {
+ public:
+  // input_map: ÛᵀSᵀ (k x nu); tau0: τ₀
+  TorqueOptimizer(Eigen::MatrixXd input_map, Eigen::VectorXd tau0, TorqueWeights weights,
+                  std::unique_ptr<QpSolver> solver);
+
+  // the qp of one step (exposed for tests and for recording problems)
+  QuadraticProgram Formulate(const TorqueProblemTerms& terms) const;
+  TorqueSolution Solve(const TorqueProblemTerms& terms);
+  const QpSolver& solver() const { return *solver_; }
+
+ private:
+  Eigen::MatrixXd input_map_;
+  Eigen::VectorXd tau0_;
+  TorqueWeights weights_;
+  std::unique_ptr<QpSolver> solver_;
+};
+
+}  // namespace hbal
+
+#endif  // HBAL_CONTROL_TORQUE_OPTIMIZATION_H_
