@@ -7,6 +7,7 @@
 #include "cli/derive_command.h"
 #include "cli/info_command.h"
 #include "cli/modes_command.h"
+#include "cli/run_command.h"
 #include "model/error.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,9 @@ int main(int argc, char** argv) {
   hbal::AddInfoCommand(app);
   hbal::AddDeriveCommand(app);
   hbal::AddModesCommand(app);
+  int exit_code = 0;
+  hbal::AddRunCommand(app, &exit_code);
+  hbal::AddCheckCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -26,5 +30,5 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hbal: internal error: %s\n", e.what());
     return 2;
   }
-  return 0;
+  return exit_code;
 }

@@ -1,0 +1,90 @@
+#include "cli/run_command.h"
+
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/scenario_runner.h"
+#include "scenario/report.h"
+
+namespace hbal {
+namespace {
+
+void PrintOutcome(const RunOutcome& outcome) {
+  const RunResult& r = outcome.result;
+  std::printf("%s: %s\n", outcome.name.c_str(), outcome.passed ? "passed" : "FAILED");
+  if (r.fell) std::printf("  fell at %.3f s: %s\n", r.fall_time, r.fall_reason.c_str());
+  for (const ExpectationResult& e : outcome.expectations) {
+    std::printf("  %-16s %-4s value %.6g, limit %.6g\n", e.name.c_str(),
+                e.passed ? "ok" : "FAIL", e.value, e.limit);
+  }
+  std::printf("  qp solves %d, failed %d; control %.0f us, mj_step %.0f us (medians); "
+              "realtime factor %.3f\n",
+              r.solves, r.failed_solves, Median(r.timing.control_us), Median(r.timing.step_us),
+              r.timing.wall_seconds > 0 ? r.simulated / r.timing.wall_seconds : 0.0);
+  std::printf("  output in %s\n", outcome.out.c_str());
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, int* exit_code) {
+  auto request = std::make_shared<RunRequest>();
+  auto no_render = std::make_shared<bool>(false);
+  auto no_plots = std::make_shared<bool>(false);
+  CLI::App* run = app.add_subcommand("run", "run a scenario and judge its expectations");
+  run->add_option("scenario", request->scenario, "scenario YAML file")->required();
+  run->add_option("--out", request->out, "output folder (default renders/NAME)");
+  run->add_flag("--no-render", *no_render, "skip snapshots, filmstrip and video");
+  run->add_flag("--no-plots", *no_plots, "skip the plots");
+  run->callback([request, no_render, no_plots, exit_code] {
+    request->render = !*no_render;
+    request->plots = !*no_plots;
+    RunOutcome outcome = RunScenarioFile(*request);
+    PrintOutcome(outcome);
+    *exit_code = outcome.passed ? 0 : 1;
+  });
+}
+
+void AddCheckCommand(CLI::App& app, int* exit_code) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto render = std::make_shared<bool>(false);
+  auto out_root = std::make_shared<std::string>("renders");
+  CLI::App* check = app.add_subcommand("check", "run several scenarios and print a table");
+  check->add_option("scenarios", *files, "scenario YAML files")->required();
+  check->add_option("--out-root", *out_root, "outputs go to OUT_ROOT/NAME (default renders)");
+  check->add_flag("--render", *render, "also render snapshots and video");
+  check->callback([files, render, out_root, exit_code] {
+    std::vector<RunOutcome> outcomes;
+    for (const std::string& file : *files) {
+      RunRequest request;
+      request.scenario = file;
+      request.render = *render;
+      request.plots = false;
+      request.progress = false;
+      request.out_root = *out_root;
+      RunOutcome outcome = RunScenarioFile(request);
+      outcomes.push_back(std::move(outcome));
+    }
+    std::printf("%-28s %-7s %-5s %9s %9s %8s %7s %9s\n", "scenario", "result", "fell", "q_max",
+                "final_q", "tilt", "failed", "realtime");
+    bool all = true;
+    for (const RunOutcome& o : outcomes) {
+      const RunResult& r = o.result;
+      std::printf("%-28s %-7s %-5s %9.4g %9.4g %8.4f %7d %9.3f\n", o.name.c_str(),
+                  o.passed ? "passed" : "FAILED", r.fell ? "yes" : "no", r.q_max, r.final_q,
+                  r.foot_tilt_max, r.failed_solves,
+                  r.timing.wall_seconds > 0 ? r.simulated / r.timing.wall_seconds : 0.0);
+      for (const ExpectationResult& e : o.expectations) {
+        if (!e.passed) {
+          std::printf("  %s: %s = %.6g, limit %.6g\n", o.name.c_str(), e.name.c_str(), e.value,
+                      e.limit);
+        }
+      }
+      all = all && o.passed;
+    }
+    *exit_code = all ? 0 : 1;
+  });
+}
+
+}  // namespace hbal

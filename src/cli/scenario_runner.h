@@ -1,0 +1,36 @@
+// runs one scenario file and writes its output folder: the part `hbal run` and `hbal check` share.
+#ifndef HBAL_CLI_SCENARIO_RUNNER_H_
+#define HBAL_CLI_SCENARIO_RUNNER_H_
+
+#include <string>
+#include <vector>
+
+#include "render/scenario_recorder.h"
+#include "scenario/report.h"
+#include "scenario/simulation.h"
+
+namespace hbal {
+
+struct RunRequest {
+  std::string scenario;  // yaml path
+  std::string out;       // output folder; OUT_ROOT/NAME when empty
+  std::string out_root = "renders";
+  bool render = true;    // snapshots, filmstrip and video
+  bool plots = true;
+  bool progress = true;  // progress bar or lines on stderr
+};
+
+struct RunOutcome {
+  std::string name;
+  std::string out;
+  bool passed = false;
+  RunResult result;
+  std::vector<ExpectationResult> expectations;
+  RecorderOutput recorded;
+};
+
+RunOutcome RunScenarioFile(const RunRequest& request);
+
+}  // namespace hbal
+
+#endif  // HBAL_CLI_SCENARIO_RUNNER_H_

@@ -1,0 +1,138 @@
+#include "scenario/report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "model/error.h"
+
+namespace hbal {
+namespace {
+
+ExpectationResult AtMost(const std::string& name, double value, double limit) {
+  return {name, value, limit, value <= limit};
+}
+
+nlohmann::json ModelSummary(const ReducedModel& model) {
+  nlohmann::json json;
+  json["k"] = model.k;
+  json["contacts"] = model.contacts;
+  json["rank"] = model.rank;
+  json["Sigma"] = std::vector<double>(model.Sigma.begin(), model.Sigma.end());
+  json["G_relative_difference"] = model.G_relative_difference;
+  return json;
+}
+
+}  // namespace
+
+std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
+                                                    const RunResult& result) {
+  const Expectations& expect = scenario.expect;
+  std::vector<ExpectationResult> out;
+  const bool upright = expect.upright.value_or(true);
+  out.push_back({"upright", result.fell ? 0.0 : 1.0, upright ? 1.0 : 0.0, result.fell != upright});
+  if (expect.q_max) out.push_back(AtMost("q_max", result.q_max, *expect.q_max));
+  if (expect.final_q_max) out.push_back(AtMost("final_q_max", result.final_q, *expect.final_q_max));
+  if (expect.foot_tilt_max) {
+    out.push_back(AtMost("foot_tilt_max", result.foot_tilt_max, *expect.foot_tilt_max));
+  }
+  if (expect.tilted_time_max) {
+    out.push_back(AtMost("tilted_time_max", result.tilted_time, *expect.tilted_time_max));
+  }
+  if (expect.fall_time_min) {
+    const double fall_time = result.fell ? result.fall_time : scenario.duration;
+    out.push_back({"fall_time_min", fall_time, *expect.fall_time_min,
+                   fall_time >= *expect.fall_time_min});
+  }
+  return out;
+}
+
+bool AllPassed(const std::vector<ExpectationResult>& expectations) {
+  return std::all_of(expectations.begin(), expectations.end(),
+                     [](const ExpectationResult& e) { return e.passed; });
+}
+
+double Percentile(std::vector<double> values, double q) {
+  if (values.empty()) return 0;
+  auto at = values.begin() + static_cast<long>(q * (values.size() - 1) + 0.5);
+  std::nth_element(values.begin(), at, values.end());
+  return *at;
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    if (!out) {
+      std::remove(temporary.c_str());
+      throw Error(path + ": cannot write file");
+    }
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) {
+    std::remove(temporary.c_str());
+    throw Error(path + ": cannot write file: " + error.message());
+  }
+}
+
+void WriteSummary(const Scenario& scenario, const RunResult& result,
+                  const std::vector<ExpectationResult>& expectations, const std::string& path) {
+  nlohmann::json json;
+  json["name"] = scenario.name;
+  json["scenario"] = scenario.path;
+  json["passed"] = AllPassed(expectations);
+  json["fell"] = result.fell;
+  json["fall_time"] = result.fell ? nlohmann::json(result.fall_time) : nlohmann::json(nullptr);
+  json["fall_reason"] = result.fall_reason;
+  json["duration"] = scenario.duration;
+  json["simulated"] = result.simulated;
+  json["expectations"] = nlohmann::json::array();
+  for (const ExpectationResult& e : expectations) {
+    json["expectations"].push_back(
+        {{"name", e.name}, {"value", e.value}, {"limit", e.limit}, {"passed", e.passed}});
+  }
+  json["q_max"] = result.q_max;
+  json["final_q"] = result.final_q;
+  json["foot_tilt_max"] = result.foot_tilt_max;
+  json["tilted_time"] = result.tilted_time;
+  json["solves"] = result.solves;
+  json["failed_solves"] = result.failed_solves;
+  json["models"] = nlohmann::json::array();
+  for (const ReducedModel& model : result.models) json["models"].push_back(ModelSummary(model));
+  const RunTiming& t = result.timing;
+  json["timing"] = {{"control_us_median", Median(t.control_us)},
+                    {"control_us_p99", Percentile(t.control_us, 0.99)},
+                    {"qp_us_median", Median(t.qp_us)},
+                    {"qp_us_p99", Percentile(t.qp_us, 0.99)},
+                    {"qp_solver", result.solver},
+                    {"step_us_median", Median(t.step_us)},
+                    {"wall_seconds", t.wall_seconds},
+                    {"realtime_factor", t.wall_seconds > 0 ? result.simulated / t.wall_seconds : 0}};
+  WriteFileAtomically(path, json.dump(2) + "\n");
+}
+
+void WriteTrajectoryCsv(const Trajectory& trajectory, const std::string& path) {
+  std::ostringstream out;
+  for (size_t i = 0; i < trajectory.columns.size(); ++i) {
+    out << (i ? "," : "") << trajectory.columns[i];
+  }
+  out << "\n";
+  char number[32];
+  for (const std::vector<double>& row : trajectory.rows) {
+    for (size_t i = 0; i < row.size(); ++i) {
+      std::snprintf(number, sizeof(number), "%.9g", row[i]);
+      out << (i ? "," : "") << number;
+    }
+    out << "\n";
+  }
+  WriteFileAtomically(path, out.str());
+}
+
+}  // namespace hbal

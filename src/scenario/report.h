@@ -1,0 +1,41 @@
+// what a run is judged by and what it leaves behind: the expectations, summary.json and
+// trajectory.csv.
+#ifndef HBAL_SCENARIO_REPORT_H_
+#define HBAL_SCENARIO_REPORT_H_
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "scenario/scenario.h"
+#include "scenario/simulation.h"
+
+namespace hbal {
+
+struct ExpectationResult {
+  std::string name;
+  double value = 0;
+  double limit = 0;
+  bool passed = false;
+};
+
+// every key of `expect`; `upright` is expected when the scenario does not say
+std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
+                                                    const RunResult& result);
+bool AllPassed(const std::vector<ExpectationResult>& expectations);
+
+// the q-quantile by nearest rank, q in [0, 1]; 0 for no values
+double Percentile(std::vector<double> values, double q);
+inline double Median(std::vector<double> values) { return Percentile(std::move(values), 0.5); }
+
+// summary.json: name, passed, fell, duration, expectations, timing and more; atomic
+void WriteSummary(const Scenario& scenario, const RunResult& result,
+                  const std::vector<ExpectationResult>& expectations, const std::string& path);
+// trajectory.csv with a header row; atomic
+void WriteTrajectoryCsv(const Trajectory& trajectory, const std::string& path);
+// writes `text` to path.tmp and renames it to path; throws Error naming the path
+void WriteFileAtomically(const std::string& path, const std::string& text);
+
+}  // namespace hbal
+
+#endif  // HBAL_SCENARIO_REPORT_H_

@@ -1,0 +1,275 @@
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <string>
+
+#include <yaml-cpp/yaml.h>
+
+#include "model/error.h"
+#include "scenario/scenario.h"
+
+namespace hbal {
+namespace {
+
+// reads one yaml map, remembering the keys it was asked for so that the rest are errors
+class MapReader {
+ public:
+  MapReader(const YAML::Node& node, const std::string& file, const std::string& what)
+      : node_(node), file_(file) {
+    if (!node.IsMap()) Fail(node, what + " must be a map of keys");
+  }
+  [[noreturn]] void Fail(const YAML::Node& at, const std::string& message) const {
+    throw Error(file_ + ":" + std::to_string(at.Mark().line + 1) + ": " + message);
+  }
+  int line() const { return node_.Mark().line + 1; }
+  bool Has(const std::string& key) {
+    known_.insert(key);
+    return static_cast<bool>(node_[key]);
+  }
+  YAML::Node Get(const std::string& key) {
+    known_.insert(key);
+    return node_[key];
+  }
+  YAML::Node Required(const std::string& key) {
+    if (!Has(key)) Fail(node_, "missing key '" + key + "'");
+    return node_[key];
+  }
+  double Number(const YAML::Node& value, const std::string& key) const {
+    double number = 0;
+    try {
+      number = value.as<double>();
+    } catch (const YAML::Exception&) {
+      Fail(value, "'" + key + "' must be a number");
+    }
+    if (!std::isfinite(number)) Fail(value, "'" + key + "' must be finite, not " +
+                                            value.as<std::string>());
+    return number;
+  }
+  void ReadNumber(const std::string& key, double* out) {
+    if (Has(key)) *out = Number(node_[key], key);
+  }
+  void ReadPositive(const std::string& key, double* out) {
+    if (!Has(key)) return;
+    *out = Number(node_[key], key);
+    if (!(*out > 0)) Fail(node_[key], "'" + key + "' must be positive");
+  }
+  void ReadNonNegative(const std::string& key, double* out) {
+    if (!Has(key)) return;
+    *out = Number(node_[key], key);
+    if (*out < 0) Fail(node_[key], "'" + key + "' must not be negative");
+  }
+  void ReadInt(const std::string& key, int* out) {
+    if (!Has(key)) return;
+    try {
+      *out = node_[key].as<int>();
+    } catch (const YAML::Exception&) {
+      Fail(node_[key], "'" + key + "' must be an integer");
+    }
+  }
+  void ReadBool(const std::string& key, bool* out) {
+    if (!Has(key)) return;
+    try {
+      *out = node_[key].as<bool>();
+    } catch (const YAML::Exception&) {
+      Fail(node_[key], "'" + key + "' must be true or false");
+    }
+  }
+  void ReadString(const std::string& key, std::string* out) {
+    if (!Has(key)) return;
+    if (!node_[key].IsScalar()) Fail(node_[key], "'" + key + "' must be a string");
+    *out = node_[key].as<std::string>();
+  }
+  Eigen::Vector3d Vector3(const YAML::Node& value, const std::string& key) const {
+    if (!value.IsSequence() || value.size() != 3) Fail(value, "'" + key + "' must be [x, y, z]");
+    return Eigen::Vector3d(Number(value[0], key), Number(value[1], key), Number(value[2], key));
+  }
+  std::vector<std::string> Strings(const YAML::Node& value, const std::string& key) const {
+    if (!value.IsSequence()) Fail(value, "'" + key + "' must be a list of names");
+    std::vector<std::string> names;
+    for (const YAML::Node& item : value) {
+      if (!item.IsScalar()) Fail(item, "'" + key + "' must be a list of names");
+      names.push_back(item.as<std::string>());
+    }
+    return names;
+  }
+  // call last: any key not asked for is an error
+  void RejectUnknownKeys() const {
+    for (const auto& entry : node_) {
+      std::string key = entry.first.as<std::string>();
+      if (!known_.count(key)) Fail(entry.first, "unknown key '" + key + "'");
+    }
+  }
+
+ private:
+  YAML::Node node_;
+  std::string file_;
+  std::set<std::string> known_;
+};
+
+ControlParameters ReadParameters(MapReader& r, ControlParameters p) {
+  r.ReadNonNegative("q_weight", &p.q_weight);
+  r.ReadNonNegative("qdot_weight", &p.qdot_weight);
+  r.ReadPositive("r_weight", &p.r_weight);
+  r.ReadNonNegative("kp", &p.kp);
+  r.ReadNonNegative("kd", &p.kd);
+  r.ReadNonNegative("w_u", &p.w_u);
+  r.ReadPositive("w_a", &p.w_a);
+  r.ReadNonNegative("w_tau", &p.w_tau);
+  r.ReadPositive("w_c", &p.w_c);
+  r.ReadPositive("friction", &p.friction);
+  r.ReadPositive("torque_limit", &p.torque_limit);
+  if (r.Has("observer_poles")) {
+    YAML::Node poles = r.Get("observer_poles");
+    if (!poles.IsSequence() || poles.size() != 2) {
+      r.Fail(poles, "'observer_poles' must be [s1, s2]");
+    }
+    for (int i = 0; i < 2; ++i) {
+      p.observer_poles[i] = r.Number(poles[i], "observer_poles");
+      if (!(p.observer_poles[i] < 0)) r.Fail(poles[i], "'observer_poles' must be negative");
+    }
+  }
+  return p;
+}
+
+ControllerSpec ReadController(const YAML::Node& node, const std::string& file) {
+  MapReader r(node, file, "a controller");
+  ControllerSpec spec;
+  spec.line = r.line();
+  r.ReadString("name", &spec.name);
+  r.ReadString("nominal_pose", &spec.nominal_pose);
+  if (r.Has("contacts")) spec.contacts = r.Strings(r.Get("contacts"), "contacts");
+  if (spec.contacts.empty()) r.Fail(node, "'contacts' must name at least one body");
+  r.ReadInt("order", &spec.order);
+  if (spec.order < 1) r.Fail(r.Get("order"), "'order' must be at least 1");
+  r.ReadString("method", &spec.method);
+  if (spec.method != "sampled" && spec.method != "analytic") {
+    r.Fail(r.Get("method"), "'method' must be sampled or analytic");
+  }
+  r.ReadString("solver", &spec.solver);
+  if (spec.solver != "ipopt") r.Fail(r.Get("solver"), "'solver' must be ipopt");
+  r.ReadInt("samples", &spec.sampling.samples);
+  r.ReadPositive("magnitude", &spec.sampling.magnitude);
+  if (r.Has("seed")) {
+    int seed = 0;
+    r.ReadInt("seed", &seed);
+    if (seed < 0) r.Fail(r.Get("seed"), "'seed' must not be negative");
+    spec.sampling.seed = static_cast<uint64_t>(seed);
+  }
+  spec.parameters = ReadParameters(r, spec.parameters);
+  r.RejectUnknownKeys();
+  return spec;
+}
+
+PushSpec ReadPush(const YAML::Node& node, const std::string& file) {
+  MapReader r(node, file, "a push");
+  PushSpec push;
+  push.line = r.line();
+  YAML::Node body = r.Required("body");
+  if (!body.IsScalar()) r.Fail(body, "'body' must be a body name");
+  push.body = body.as<std::string>();
+  push.force = r.Vector3(r.Required("force"), "force");
+  push.start = r.Number(r.Required("start"), "start");
+  push.end = r.Number(r.Required("end"), "end");
+  if (push.start < 0) r.Fail(r.Get("start"), "'start' must not be negative");
+  if (!(push.end > push.start)) r.Fail(r.Get("end"), "the push must end after it starts");
+  if (r.Has("point")) {
+    push.at_point = true;
+    push.point = r.Vector3(r.Get("point"), "point");
+  }
+  r.RejectUnknownKeys();
+  return push;
+}
+
+Expectations ReadExpectations(const YAML::Node& node, const std::string& file) {
+  MapReader r(node, file, "'expect'");
+  Expectations expect;
+  if (r.Has("upright")) {
+    bool upright = true;
+    r.ReadBool("upright", &upright);
+    expect.upright = upright;
+  }
+  auto optional = [&](const char* key, std::optional<double>* out) {
+    double value = 0;
+    if (!r.Has(key)) return;
+    r.ReadNonNegative(key, &value);
+    *out = value;
+  };
+  optional("q_max", &expect.q_max);
+  optional("final_q_max", &expect.final_q_max);
+  optional("foot_tilt_max", &expect.foot_tilt_max);
+  optional("tilted_time_max", &expect.tilted_time_max);
+  optional("fall_time_min", &expect.fall_time_min);
+  r.ReadPositive("tilt_threshold", &expect.tilt_threshold);
+  r.RejectUnknownKeys();
+  return expect;
+}
+
+RenderSpec ReadRender(const YAML::Node& node, const std::string& file) {
+  MapReader r(node, file, "'render'");
+  RenderSpec render;
+  r.ReadPositive("snapshot_every", &render.snapshot_every);
+  r.ReadInt("width", &render.width);
+  r.ReadInt("height", &render.height);
+  if (render.width < 16 || render.height < 16 || render.width > 4096 || render.height > 4096) {
+    r.Fail(node, "'width' and 'height' must be within 16..4096");
+  }
+  r.ReadBool("video", &render.video);
+  r.ReadInt("fps", &render.fps);
+  if (render.fps != 30 && render.fps != 60) r.Fail(r.Get("fps"), "'fps' must be 30 or 60");
+  r.ReadString("camera", &render.camera);
+  r.RejectUnknownKeys();
+  return render;
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw Error(path + ": cannot open file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  MapReader r(root, path, "a scenario");
+  Scenario scenario;
+  scenario.path = path;
+  YAML::Node name = r.Required("name");
+  if (!name.IsScalar() || name.as<std::string>().empty()) r.Fail(name, "'name' must be a name");
+  scenario.name = name.as<std::string>();
+  for (char c : scenario.name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') {
+      r.Fail(name, "'name' may hold only letters, digits, '_' and '-'");
+    }
+  }
+  YAML::Node robot = r.Required("robot");
+  if (!robot.IsScalar()) r.Fail(robot, "'robot' must be a file name");
+  std::filesystem::path robot_path(robot.as<std::string>());
+  if (robot_path.is_relative()) {
+    robot_path = std::filesystem::path(path).parent_path() / robot_path;
+  }
+  scenario.robot = robot_path.lexically_normal().string();
+  scenario.duration = r.Number(r.Required("duration"), "duration");
+  if (!(scenario.duration > 0)) r.Fail(r.Get("duration"), "'duration' must be positive");
+  r.ReadString("initial_pose", &scenario.initial_pose);
+  YAML::Node controllers = r.Required("controllers");
+  if (!controllers.IsSequence() || controllers.size() == 0) {
+    r.Fail(controllers, "'controllers' must be a list of at least one controller");
+  }
+  for (const YAML::Node& node : controllers) scenario.controllers.push_back(ReadController(node, path));
+  if (r.Has("pushes")) {
+    YAML::Node pushes = r.Get("pushes");
+    if (!pushes.IsSequence()) r.Fail(pushes, "'pushes' must be a list");
+    for (const YAML::Node& node : pushes) scenario.pushes.push_back(ReadPush(node, path));
+  }
+  if (r.Has("expect")) scenario.expect = ReadExpectations(r.Get("expect"), path);
+  if (r.Has("render")) scenario.render = ReadRender(r.Get("render"), path);
+  r.ReadPositive("fall_height_fraction", &scenario.fall_height_fraction);
+  if (scenario.fall_height_fraction >= 1) {
+    r.Fail(r.Get("fall_height_fraction"), "'fall_height_fraction' must be below 1");
+  }
+  r.RejectUnknownKeys();
+  return scenario;
+}
+
+}  // namespace hbal

@@ -1,0 +1,319 @@
+#include "scenario/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "control/balance_controller.h"
+#include "control/ipopt_qp_solver.h"
+#include "model/error.h"
+#include "model/robot.h"
+
+namespace hbal {
+namespace {
+
+double MicrosecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+// errors found while running name the scenario line they come from
+[[noreturn]] void FailAt(const Scenario& scenario, int line, const std::string& message) {
+  throw Error(scenario.path + ":" + std::to_string(line) + ": " + message);
+}
+
+std::unique_ptr<QpSolver> MakeSolver(const std::string& name) {
+  if (name == "ipopt") return std::make_unique<IpoptQpSolver>();
+  throw Error("unknown solver '" + name + "'");
+}
+
+// the vertical contact force on each body of `bodies` from the floor (N) and its centre of
+// pressure (world x, y; NaN without force)
+struct FootForces {
+  std::vector<double> fz;
+  std::vector<Eigen::Vector2d> cop;
+};
+FootForces MeasureFootForces(const mjModel* m, const mjData* d, const std::vector<int>& bodies) {
+  FootForces out;
+  out.fz.assign(bodies.size(), 0.0);
+  std::vector<Eigen::Vector2d> moment(bodies.size(), Eigen::Vector2d::Zero());
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& contact = d->contact[i];
+    const int body1 = m->geom_bodyid[contact.geom1], body2 = m->geom_bodyid[contact.geom2];
+    mjtNum local[6];
+    mj_contactForce(m, d, i, local);
+    // the force of geom1 on geom2, rotated from the contact frame to the world
+    double world_z = 0;
+    for (int axis = 0; axis < 3; ++axis) world_z += local[axis] * contact.frame[3 * axis + 2];
+    for (size_t b = 0; b < bodies.size(); ++b) {
+      double fz = 0;
+      if (body2 == bodies[b] && body1 == 0) fz = world_z;
+      if (body1 == bodies[b] && body2 == 0) fz = -world_z;
+      out.fz[b] += fz;
+      moment[b] += fz * Eigen::Vector2d(contact.pos[0], contact.pos[1]);
+    }
+  }
+  for (size_t b = 0; b < bodies.size(); ++b) {
+    out.cop.push_back(out.fz[b] > 1e-9 ? Eigen::Vector2d(moment[b] / out.fz[b])
+                                       : Eigen::Vector2d::Constant(std::nan("")));
+  }
+  return out;
+}
+
+// why the robot fell, or empty: a body other than the feet touches the floor, or the root body
+// is below `minimum_height`
+std::string FallReason(const mjModel* m, const mjData* d, const std::set<int>& feet,
+                       int root_body, double minimum_height) {
+  for (int i = 0; i < d->ncon; ++i) {
+    const int body1 = m->geom_bodyid[d->contact[i].geom1];
+    const int body2 = m->geom_bodyid[d->contact[i].geom2];
+    if (body1 != 0 && body2 != 0) continue;
+    const int body = body1 == 0 ? body2 : body1;
+    if (!feet.count(body)) {
+      return std::string("body '") + mj_id2name(m, mjOBJ_BODY, body) + "' touched the floor";
+    }
+  }
+  if (d->xpos[3 * root_body + 2] < minimum_height) {
+    return std::string("body '") + mj_id2name(m, mjOBJ_BODY, root_body) + "' dropped below " +
+           std::to_string(minimum_height) + " m";
+  }
+  return "";
+}
+
+// sets xfrc_applied for the pushes acting at `time` (at the body's com, or at a point of the body
+// with the moment of the force about the com)
+std::vector<PushArrow> ApplyPushes(const mjModel* m, mjData* d, const std::vector<PushSpec>& pushes,
+                                   const std::vector<int>& push_bodies, double time) {
+  std::vector<PushArrow> arrows;
+  mju_zero(d->xfrc_applied, 6 * m->nbody);
+  for (size_t i = 0; i < pushes.size(); ++i) {
+    const PushSpec& push = pushes[i];
+    if (time < push.start - 1e-12 || time >= push.end - 1e-12) continue;
+    const int b = push_bodies[i];
+    Eigen::Map<const Eigen::Vector3d> com(d->xipos + 3 * b);
+    Eigen::Vector3d point = com;
+    if (push.at_point) {
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d->xmat + 9 * b);
+      point = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * b) + rotation * push.point;
+    }
+    const Eigen::Vector3d torque = (point - com).cross(push.force);
+    for (int axis = 0; axis < 3; ++axis) {
+      d->xfrc_applied[6 * b + axis] += push.force[axis];
+      d->xfrc_applied[6 * b + 3 + axis] += torque[axis];
+    }
+    arrows.push_back({point, push.force});
+  }
+  return arrows;
+}
+
+// the record of a step without control: zero torques
+ControlStep PassiveStep(const mjModel* m, const mjData* d, const ReducedModel& model) {
+  ControlStep step;
+  step.y = model.ReducedCoordinates(m, Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq));
+  step.x_hat = Eigen::VectorXd::Constant(2 * model.k, std::nan(""));
+  step.u_star = Eigen::VectorXd::Constant(model.k, std::nan(""));
+  step.tau = Eigen::VectorXd::Zero(m->nu);
+  step.u_applied = model.ReducedInput(step.tau - model.tau0);
+  return step;
+}
+
+}  // namespace
+
+int Trajectory::Column(const std::string& name) const {
+  auto it = std::find(columns.begin(), columns.end(), name);
+  return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+}
+
+RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
+  InstallMujocoErrorHandler();
+  std::optional<Robot> loaded;
+  try {
+    loaded.emplace(Robot::Load(scenario.robot));
+  } catch (const Error& e) {
+    throw Error(scenario.path + ": robot: " + e.what());
+  }
+  Robot& robot = *loaded;
+  const mjModel* m = robot.model();
+  if (m->njnt == 0 || m->jnt_type[0] != mjJNT_FREE) {
+    throw Error(scenario.robot + ": the robot needs a free joint as its first joint");
+  }
+  const int root_body = m->jnt_bodyid[0];
+  if (scenario.controllers.size() != 1) {
+    FailAt(scenario, scenario.controllers[1].line,
+           "switching between controllers is not implemented yet; give one controller");
+  }
+
+  RunResult result;
+  std::vector<BalanceController> controllers;
+  controllers.reserve(scenario.controllers.size());
+  std::set<int> feet;
+  for (const ControllerSpec& spec : scenario.controllers) {
+    try {
+      DeriveOptions options;
+      options.contacts = spec.contacts;
+      options.order = spec.order;
+      options.method = spec.method == "analytic" ? TermsMethod::kAnalytic : TermsMethod::kSampled;
+      options.sampling = spec.sampling;
+      result.models.push_back(
+          DeriveReducedModel(robot, robot.PoseQpos(spec.nominal_pose), options));
+      controllers.emplace_back(robot, result.models.back(), spec.parameters,
+                               MakeSolver(spec.solver));
+    } catch (const Error& e) {
+      FailAt(scenario, spec.line, "controller '" + spec.name + "': " + e.what());
+    }
+    for (int body : robot.BodyIds(spec.contacts)) feet.insert(body);
+  }
+  std::vector<int> push_bodies;
+  for (const PushSpec& push : scenario.pushes) {
+    try {
+      push_bodies.push_back(robot.BodyId(push.body));
+    } catch (const Error& e) {
+      FailAt(scenario, push.line, e.what());
+    }
+  }
+  const std::vector<int> foot_list(feet.begin(), feet.end());
+
+  // the initial state: the pose at rest
+  MjDataPtr data = robot.MakeData();
+  mjData* d = data.get();
+  Eigen::VectorXd initial;
+  try {
+    initial = robot.PoseQpos(scenario.initial_pose);
+  } catch (const Error& e) {
+    FailAt(scenario, 1, std::string("initial_pose: ") + e.what());
+  }
+  mju_copy(d->qpos, initial.data(), m->nq);
+  mju_zero(d->qvel, m->nv);
+  mj_forward(m, d);
+  const double minimum_height = scenario.fall_height_fraction * d->xpos[3 * root_body + 2];
+
+  BalanceController* controller = &controllers[0];
+  const ReducedModel& model = controller->model();
+  const int k = model.k;
+  controller->Reset(d);
+  result.solver = scenario.controllers[0].solver;
+
+  Trajectory& trajectory = result.trajectory;
+  trajectory.columns = {"time", "controller"};
+  for (const char* prefix : {"q", "qhat", "qdhat", "u", "ua"}) {
+    for (int i = 1; i <= k; ++i) trajectory.columns.push_back(prefix + std::to_string(i));
+  }
+  for (const char* column : {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
+                             "base_qz", "com_x", "com_y", "com_z"}) {
+    trajectory.columns.push_back(column);
+  }
+  for (int body : foot_list) {
+    for (const char* prefix : {"fz_", "copx_", "copy_"}) {
+      trajectory.columns.push_back(prefix + robot.BodyName(body));
+    }
+  }
+  for (const char* column : {"push_x", "push_y", "push_z", "qp_status"}) {
+    trajectory.columns.push_back(column);
+  }
+  for (int i = 0; i < m->nu; ++i) {
+    trajectory.columns.push_back(std::string("tau_") + mj_id2name(m, mjOBJ_ACTUATOR, i));
+  }
+
+  const double dt = m->opt.timestep;
+  const long steps = std::lround(scenario.duration / dt);
+  const int progress_every = std::max(1, static_cast<int>(std::lround(0.1 / dt)));
+  trajectory.rows.reserve(steps);
+  result.timing.control_us.reserve(steps);
+  result.timing.qp_us.reserve(steps);
+  result.timing.step_us.reserve(steps);
+  double wall_us = 0;
+
+  for (long step = 0; step < steps; ++step) {
+    const double time = d->time;
+    auto start = std::chrono::steady_clock::now();
+    mj_step1(m, d);  // kinematics and velocities at `time`
+    const double step1_us = MicrosecondsSince(start);
+    // after a fall the controller is switched off and the robot is simulated passively
+    const bool controlled = !result.fell;
+    ControlStep control = controlled ? controller->Step(d) : PassiveStep(m, d, model);
+    mju_copy(d->ctrl, control.tau.data(), m->nu);
+    std::vector<PushArrow> arrows = ApplyPushes(m, d, scenario.pushes, push_bodies, time);
+    auto step2_start = std::chrono::steady_clock::now();
+    mj_step2(m, d);
+    result.timing.step_us.push_back(step1_us + MicrosecondsSince(step2_start));
+    if (controlled) {
+      result.timing.control_us.push_back(control.total_us);
+      result.timing.qp_us.push_back(control.qp_us);
+    }
+    if (controlled) ++result.solves;
+    wall_us += MicrosecondsSince(start);
+    // mujoco resets mjData when the accelerations blow up: the run ends there
+    if (d->warning[mjWARN_BADQACC].number > 0) {
+      if (!result.fell) {
+        result.fell = true;
+        result.fall_time = time;
+        result.fall_reason = "the simulation diverged";
+      }
+      result.simulated = time;
+      break;
+    }
+
+    // the record of `time`: mj_step2 left the kinematics and contact forces of that state
+    std::vector<double> row;
+    row.reserve(trajectory.columns.size());
+    row.push_back(time);
+    row.push_back(0);
+    row.insert(row.end(), control.y.begin(), control.y.end());
+    for (int i = 0; i < k; ++i) row.push_back(control.x_hat[i]);
+    for (int i = 0; i < k; ++i) row.push_back(control.x_hat[k + i]);
+    row.insert(row.end(), control.u_star.begin(), control.u_star.end());
+    row.insert(row.end(), control.u_applied.begin(), control.u_applied.end());
+    row.insert(row.end(), d->xpos + 3 * root_body, d->xpos + 3 * root_body + 3);
+    row.insert(row.end(), d->xquat + 4 * root_body, d->xquat + 4 * root_body + 4);
+    row.insert(row.end(), d->subtree_com, d->subtree_com + 3);
+    const FootForces forces = MeasureFootForces(m, d, foot_list);
+    for (size_t b = 0; b < foot_list.size(); ++b) {
+      row.insert(row.end(), {forces.fz[b], forces.cop[b].x(), forces.cop[b].y()});
+    }
+    Eigen::Vector3d push_total = Eigen::Vector3d::Zero();
+    for (const PushArrow& arrow : arrows) push_total += arrow.force;
+    row.insert(row.end(), push_total.data(), push_total.data() + 3);
+    row.push_back(controlled ? static_cast<double>(control.status) : -1.0);  // -1: off
+    row.insert(row.end(), control.tau.begin(), control.tau.end());
+    trajectory.rows.push_back(std::move(row));
+
+    const double q_norm = control.y.norm();
+    result.q_max = std::max(result.q_max, q_norm);
+    result.final_q = q_norm;
+    bool tilted = false;
+    for (int body : robot.BodyIds(model.contacts)) {
+      const double tilt = std::acos(std::clamp(d->xmat[9 * body + 8], -1.0, 1.0));
+      result.foot_tilt_max = std::max(result.foot_tilt_max, tilt);
+      tilted = tilted || tilt > scenario.expect.tilt_threshold;
+    }
+    if (tilted) result.tilted_time += dt;
+    if (callbacks.on_step) callbacks.on_step(time, m, d, arrows);
+
+    const bool diverged = !Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq).allFinite();
+    if (!result.fell) {
+      std::string reason = diverged ? "the simulation diverged"
+                                    : FallReason(m, d, feet, root_body, minimum_height);
+      if (!reason.empty()) {
+        result.fell = true;
+        result.fall_time = time;
+        result.fall_reason = reason;
+      }
+    }
+    result.simulated = d->time;
+    if (diverged) break;
+    if (callbacks.on_progress && (step + 1) % progress_every == 0) {
+      callbacks.on_progress(d->time, scenario.duration);
+    }
+  }
+  result.failed_solves = controller->failed_solves();
+  result.timing.wall_seconds = wall_us * 1e-6;
+  return result;
+}
+
+}  // namespace hbal

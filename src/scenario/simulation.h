@@ -1,0 +1,70 @@
+// runs a scenario in mujoco: the controller every step, the pushes as external forces, and a
+// record of what happened.
+#ifndef HBAL_SCENARIO_SIMULATION_H_
+#define HBAL_SCENARIO_SIMULATION_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+#include "reduction/reduced_model.h"
+#include "scenario/scenario.h"
+
+namespace hbal {
+
+// a table: one row per simulation step
+struct Trajectory {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> rows;
+  int Column(const std::string& name) const;  // -1 if absent
+};
+
+struct RunTiming {
+  std::vector<double> control_us;  // whole controller step
+  std::vector<double> qp_us;       // the torque optimisation alone
+  std::vector<double> step_us;     // mj_step1 + mj_step2
+  double wall_seconds = 0;         // the whole loop, callbacks excluded
+};
+
+struct RunResult {
+  double simulated = 0;  // s, may end early after a fall
+  bool fell = false;
+  double fall_time = -1;
+  std::string fall_reason;
+  double q_max = 0;        // max over the run of |q|
+  double final_q = 0;      // |q| at the end
+  double foot_tilt_max = 0;
+  double tilted_time = 0;  // s with a contact sole tilted over the threshold
+  int solves = 0, failed_solves = 0;
+  std::string solver;  // the torque optimisation backend
+  std::vector<ReducedModel> models;  // one per controller
+  Trajectory trajectory;
+  RunTiming timing;
+};
+
+// a push as the renderer draws it: the world point it acts on and the force, N
+struct PushArrow {
+  Eigen::Vector3d point;
+  Eigen::Vector3d force;
+};
+
+struct RunCallbacks {
+  // after every step, with the kinematics and contact forces of the state at `time`; not timed
+  std::function<void(double time, const mjModel*, const mjData*,
+                     const std::vector<PushArrow>& pushes)>
+      on_step;
+  // progress, every simulated 0.1 s
+  std::function<void(double time, double duration)> on_progress;
+};
+
+// runs the whole duration; once the robot has fallen the controller is switched off (zero
+// torques) and the rest is simulated passively. throws Error naming the scenario file and line
+// for names and orders the robot lacks
+RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks = {});
+
+}  // namespace hbal
+
+#endif  // HBAL_SCENARIO_SIMULATION_H_

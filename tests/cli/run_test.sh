@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# hbal run and hbal check: the output folder, the exit code that follows the expectations, and
+# a broken scenario that leaves no output behind.
+set -u
+hbal=$1
+repo=$2
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() {  # check DESCRIPTION CONDITION...
+  local what=$1
+  shift
+  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; fail=1; fi
+}
+
+# a short push with pictures: 0.4 s, snapshots every 0.1 s, 30 fps video
+cat > "$tmp/short.yaml" <<YAML
+name: short
+robot: $repo/mjcf/humanoid.xml
+duration: 0.4
+controllers:
+  - {nominal_pose: upright, contacts: [left_foot, right_foot], order: 2}
+pushes:
+  - {body: chest, force: [100, 0, 0], start: 0.1, end: 0.2}
+expect: {upright: true}
+render: {snapshot_every: 0.1, width: 320, height: 240, video: true, fps: 30}
+YAML
+"$hbal" run "$tmp/short.yaml" --out "$tmp/out" > "$tmp/run.log" 2>&1
+code=$?
+check "run exits 0 when every expectation passes" test $code -eq 0
+out=$tmp/out
+for f in summary.json trajectory.csv q.png forces.png filmstrip.png video.mp4; do
+  check "run writes $f" test -s "$out/$f"
+done
+check "no temporary files are left" test -z "$(find "$out" -name '*.tmp*')"
+check "four snapshots at 0.0, 0.1, 0.2, 0.3 s" test "$(ls "$out/snapshots" | wc -l)" -eq 4
+python3 - "$out/summary.json" "$out/trajectory.csv" <<'PY' || fail=1
+import csv, json, sys
+s = json.load(open(sys.argv[1]))
+ok = True
+for key in ["name", "passed", "fell", "duration", "expectations", "timing"]:
+    if key not in s:
+        print("FAIL summary.json lacks", key); ok = False
+for key in ["control_us_median", "step_us_median", "realtime_factor"]:
+    if not s["timing"].get(key, 0) > 0:
+        print("FAIL timing", key, s["timing"].get(key)); ok = False
+if s["passed"] is not True or s["expectations"][0]["name"] != "upright":
+    print("FAIL summary verdict", s["passed"], s["expectations"]); ok = False
+rows = list(csv.reader(open(sys.argv[2])))
+header = rows[0]
+for column in ["time", "q1", "q2", "base_x", "com_z", "fz_left_foot", "fz_right_foot", "tau_left_knee"]:
+    if column not in header:
+        print("FAIL trajectory.csv lacks", column); ok = False
+if len(rows) != 1 + 400:
+    print("FAIL trajectory.csv has", len(rows) - 1, "rows, not 400"); ok = False
+# the feet carry the weight at the start (60 kg: 588.6 N, within 2 %)
+fz = float(rows[1][header.index("fz_left_foot")]) + float(rows[1][header.index("fz_right_foot")])
+if abs(fz - 588.6) > 0.02 * 588.6:
+    print("FAIL vertical force", fz); ok = False
+print("ok   summary.json and trajectory.csv" if ok else "FAIL summary.json or trajectory.csv")
+sys.exit(0 if ok else 1)
+PY
+duration=$(ffprobe -v error -show_entries format=duration -of csv=p=0 "$out/video.mp4")
+# 12 frames at 30 fps: 0.4 s to within one frame
+check "video lasts the scenario's 0.4 s ($duration)" \
+  python3 -c "import sys; sys.exit(abs(float('$duration') - 0.4) > 0.034)"
+
+# an expectation that fails: exit 1, and check's table names it
+sed -e 's/name: short/name: strict/' -e 's/expect: {upright: true}/expect: {q_max: 1e-9}/' \
+  -e '/^render/d' "$tmp/short.yaml" > "$tmp/strict.yaml"
+"$hbal" check "$tmp/strict.yaml" --out-root "$tmp/check" > "$tmp/check.log" 2>&1
+code=$?
+check "check exits 1 when an expectation fails" test $code -eq 1
+check "check's table names the failed expectation" grep -q "strict: q_max" "$tmp/check.log"
+
+# a broken scenario: one line, exit 1, no output folder
+printf 'name: broken\nrobot: %s/mjcf/humanoid.xml\nduration: -1\ncontrollers: []\n' "$repo" \
+  > "$tmp/broken.yaml"
+err=$("$hbal" run "$tmp/broken.yaml" --out "$tmp/broken_out" 2>&1 >/dev/null)
+code=$?
+check "broken scenario exits 1" test $code -eq 1
+check "broken scenario gives one line naming file and line ($err)" \
+  test "$(printf '%s\n' "$err" | grep -c .)" -eq 1 -a -n "$(grep -F "broken.yaml:3:" <<<"$err")"
+check "broken scenario leaves no output" test ! -e "$tmp/broken_out"
+exit $fail

@@ -1,0 +1,155 @@
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "model/error.h"
+#include "scenario/scenario.h"
+#include "scenario/simulation.h"
+#include "test_paths.h"
+
+namespace hbal {
+namespace {
+
+// a valid scenario; each broken case replaces one line of it
+const char* kValid = R"(name: probe
+robot: ROBOT
+duration: 0.01
+initial_pose: upright
+controllers:
+  - name: balance
+    nominal_pose: upright
+    contacts: [left_foot, right_foot]
+    order: 2
+pushes:
+  - {body: chest, force: [200, 0, 0], start: 0.1, end: 0.2}
+expect:
+  upright: true
+render: {snapshot_every: 0.2, width: 640, height: 480, video: true}
+)";
+
+std::string WriteScenario(const std::string& name, std::string text) {
+  const std::string robot = testing::HumanoidPath();
+  for (size_t at = text.find("ROBOT"); at != std::string::npos; at = text.find("ROBOT")) {
+    text.replace(at, 5, robot);
+  }
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("hbal_scenario_" + name + ".yaml")).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+// the error of loading (and, for what only the robot can tell, starting) a scenario
+std::string ErrorOf(const std::string& path, bool run) {
+  try {
+    Scenario scenario = LoadScenario(path);
+    if (run) RunScenario(scenario);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioLoaderTest, EveryRepositoryScenarioParses) {
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(testing::RepoPath("scenarios"))) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(LoadScenario(entry.path().string())) << entry.path();
+    ++count;
+  }
+  EXPECT_GE(count, 6);
+}
+
+TEST(ScenarioLoaderTest, ValidScenarioHasItsValuesAndDefaults) {
+  Scenario s = LoadScenario(WriteScenario("valid", kValid));
+  EXPECT_EQ(s.name, "probe");
+  EXPECT_EQ(s.robot, testing::HumanoidPath());
+  ASSERT_EQ(s.controllers.size(), 1u);
+  EXPECT_EQ(s.controllers[0].order, 2);
+  // the paper's parameters are the defaults
+  EXPECT_EQ(s.controllers[0].parameters.q_weight, 100);
+  EXPECT_EQ(s.controllers[0].parameters.kp, 16);
+  EXPECT_EQ(s.controllers[0].parameters.w_c, 1e-3);
+  ASSERT_EQ(s.pushes.size(), 1u);
+  EXPECT_EQ(s.pushes[0].force.x(), 200);
+  EXPECT_FALSE(s.pushes[0].at_point);
+  EXPECT_EQ(s.render.fps, 30);
+}
+
+struct BrokenCase {
+  const char* name;
+  const char* from;  // a line of kValid
+  const char* to;    // what replaces it
+  const char* message;  // a part of the error
+  int line;             // the line the error names (0: not checked)
+  bool run = false;     // only running finds it
+};
+
+class BrokenScenarioTest : public ::testing::TestWithParam<BrokenCase> {};
+
+TEST_P(BrokenScenarioTest, OneClearErrorWithFileAndLine) {
+  const BrokenCase& c = GetParam();
+  const std::string path = WriteScenario(c.name, Replace(kValid, c.from, c.to));
+  const std::string error = ErrorOf(path, c.run);
+  ASSERT_FALSE(error.empty()) << c.name << " was accepted";
+  EXPECT_NE(error.find(path), std::string::npos) << error;
+  EXPECT_NE(error.find(c.message), std::string::npos) << error;
+  if (c.line > 0) {
+    EXPECT_NE(error.find(path + ":" + std::to_string(c.line) + ":"), std::string::npos) << error;
+  }
+  EXPECT_EQ(error.find('\n'), std::string::npos) << "one line: " << error;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BrokenScenarioTest,
+    ::testing::Values(
+        BrokenCase{"missing_duration", "duration: 0.01\n", "", "missing key 'duration'", 1},
+        BrokenCase{"negative_duration", "duration: 0.01", "duration: -1",
+                   "'duration' must be positive", 3},
+        BrokenCase{"duration_not_number", "duration: 0.01", "duration: long",
+                   "'duration' must be a number", 3},
+        BrokenCase{"unknown_key", "initial_pose: upright", "initial_pose: upright\ngravity: 1",
+                   "unknown key 'gravity'", 5},
+        BrokenCase{"unknown_controller_key", "    order: 2", "    order: 2\n    gain: 3",
+                   "unknown key 'gain'", 10},
+        BrokenCase{"order_not_integer", "    order: 2", "    order: two",
+                   "'order' must be an integer", 9},
+        BrokenCase{"nan_force", "force: [200, 0, 0]", "force: [.nan, 0, 0]",
+                   "'force' must be finite", 11},
+        BrokenCase{"force_two_numbers", "force: [200, 0, 0]", "force: [200, 0]",
+                   "'force' must be [x, y, z]", 11},
+        BrokenCase{"push_ends_before_start", "start: 0.1, end: 0.2", "start: 0.3, end: 0.2",
+                   "the push must end after it starts", 11},
+        BrokenCase{"push_without_body", "{body: chest, ", "{", "missing key 'body'", 11},
+        BrokenCase{"odd_fps", "video: true}", "video: true, fps: 25}", "'fps' must be 30 or 60",
+                   14},
+        BrokenCase{"bad_yaml", "contacts: [left_foot, right_foot]", "contacts: [left_foot",
+                   "", 0},
+        BrokenCase{"upright_not_bool", "upright: true", "upright: maybe",
+                   "'upright' must be true or false", 13},
+        BrokenCase{"unknown_push_body", "{body: chest,", "{body: torso,", "unknown body 'torso'",
+                   11, true},
+        BrokenCase{"unknown_contact_body", "[left_foot, right_foot]", "[left_foot, right_toe]",
+                   "unknown body 'right_toe'", 6, true},
+        BrokenCase{"order_above_rank", "    order: 2", "    order: 27", "out of range 1..26", 6,
+                   true},
+        BrokenCase{"unknown_pose", "    nominal_pose: upright", "    nominal_pose: crouch",
+                   "unknown pose 'crouch'", 6, true},
+        BrokenCase{"missing_robot_file", "robot: ROBOT", "robot: nowhere.xml", "cannot open", 0,
+                   true}),
+    [](const ::testing::TestParamInfo<BrokenCase>& info) { return std::string(info.param.name); });
+
+TEST(ScenarioLoaderTest, MissingFileIsAnError) {
+  EXPECT_NE(ErrorOf("/nonexistent/scenario.yaml", false).find("cannot open"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hbal
