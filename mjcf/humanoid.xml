@@ -19,7 +19,7 @@
   <visual>
     <headlight ambient="0.3 0.3 0.3" diffuse="0.4 0.4 0.4" specular="0.1 0.1 0.1"/>
     <map znear="0.01"/>
-    <quality shadowsize="4096"/>
+    <quality shadowsize="2048"/>
     <global offwidth="640" offheight="480"/>
   </visual>
 
@@ -28,7 +28,7 @@
              width="512" height="512"/>
     <texture name="checker" type="2d" builtin="checker" rgb1="0.22 0.25 0.28"
              rgb2="0.34 0.37 0.4" width="512" height="512" mark="edge" markrgb="0.5 0.5 0.5"/>
-    <material name="floor" texture="checker" texrepeat="8 8" texuniform="true" reflectance="0.1"/>
+    <material name="floor" texture="checker" texrepeat="8 8" texuniform="true" reflectance="0"/>
     <material name="trunk" rgba="0.9 0.5 0.15 1"/>
     <material name="limb" rgba="0.25 0.55 0.9 1"/>
     <material name="skin" rgba="0.95 0.78 0.62 1"/>
@@ -74,7 +74,7 @@
   <worldbody>
     <light name="key" directional="true" castshadow="true" pos="2 -2 4" dir="-0.4 0.4 -1"
            diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2"/>
-    <light name="fill" directional="true" castshadow="true" pos="-2 2 4" dir="0.4 -0.3 -1"
+    <light name="fill" directional="true" castshadow="false" pos="-2 2 4" dir="0.4 -0.3 -1"
            diffuse="0.3 0.3 0.3" specular="0 0 0"/>
     <geom name="floor" type="plane" size="20 20 0.1" material="floor" contype="1"
           conaffinity="1"/>

@@ -1,0 +1,140 @@
+#include "render/offscreen_renderer.h"
+
+#include <algorithm>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include <GL/osmesa.h>
+
+#include "model/error.h"
+#include "render/scene_decor.h"
+
+namespace hbal {
+namespace {
+
+constexpr int kMaxGeom = 2000;  // model geoms + decor + contact lines
+
+std::string Joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+OSMesaContext Os(void* context) { return static_cast<OSMesaContext>(context); }
+
+}  // namespace
+
+std::vector<std::string> OffscreenRenderer::CameraNames(const mjModel* m) {
+  std::vector<std::string> names;
+  for (int i = 0; i < m->ncam; ++i) {
+    const char* name = mj_id2name(m, mjOBJ_CAMERA, i);
+    names.push_back(name ? name : "camera " + std::to_string(i));
+  }
+  return names;
+}
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height,
+                                     const std::string& camera)
+    : model_(m), width_(width), height_(height) {
+  if (width <= 0 || height <= 0) {
+    throw Error("renderer: image size " + std::to_string(width) + "x" + std::to_string(height) +
+                " is not positive");
+  }
+  mjv_defaultCamera(&cam_);
+  if (camera == "free") {
+    mjv_defaultFreeCamera(m, &cam_);
+  } else {
+    const int id = mj_name2id(m, mjOBJ_CAMERA, camera.c_str());
+    if (id < 0) {
+      std::vector<std::string> valid = CameraNames(m);
+      valid.push_back("free");
+      throw Error("renderer: unknown camera '" + camera + "'; valid: " + Joined(valid));
+    }
+    cam_.type = mjCAMERA_FIXED;
+    cam_.fixedcamid = id;
+  }
+  mjv_defaultOption(&opt_);
+  mjv_defaultScene(&scn_);
+  mjr_defaultContext(&con_);
+
+  os_context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  if (!os_context_) throw Error("renderer: OSMesaCreateContextExt failed");
+  os_buffer_.resize(4 * static_cast<std::size_t>(width) * height);
+  try {
+    MakeCurrent();
+    mjv_makeScene(m, &scn_, kMaxGeom);
+    scene_made_ = true;
+    // the offscreen buffer is sized from the model: raise it on a copy when too small
+    std::unique_ptr<mjModel, void (*)(mjModel*)> copy(nullptr, mj_deleteModel);
+    if (m->vis.global.offwidth < width || m->vis.global.offheight < height) {
+      copy.reset(mj_copyModel(nullptr, m));
+      copy->vis.global.offwidth = std::max(width, m->vis.global.offwidth);
+      copy->vis.global.offheight = std::max(height, m->vis.global.offheight);
+    }
+    mjr_makeContext(copy ? copy.get() : m, &con_, mjFONTSCALE_150);
+    context_made_ = true;
+    mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+    if (con_.currentBuffer != mjFB_OFFSCREEN) {
+      throw Error("renderer: the offscreen framebuffer is not supported by this opengl");
+    }
+    const mjrRect max = mjr_maxViewport(&con_);
+    if (max.width < width || max.height < height) {
+      throw Error("renderer: offscreen buffer " + std::to_string(max.width) + "x" +
+                  std::to_string(max.height) + " is smaller than " + std::to_string(width) + "x" +
+                  std::to_string(height));
+    }
+  } catch (...) {
+    Release();
+    throw;
+  }
+  bottom_up_.resize(3 * static_cast<std::size_t>(width) * height);
+}
+
+OffscreenRenderer::~OffscreenRenderer() { Release(); }
+
+void OffscreenRenderer::MakeCurrent() {
+  if (!OSMesaMakeCurrent(Os(os_context_), os_buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
+    throw Error("renderer: OSMesaMakeCurrent failed");
+  }
+}
+
+void OffscreenRenderer::Release() {
+  // mjr_freeContext deletes gl objects of the current context: make it ours (no throw here)
+  if (context_made_ &&
+      OSMesaMakeCurrent(Os(os_context_), os_buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
+    mjr_freeContext(&con_);
+  }
+  if (scene_made_) mjv_freeScene(&scn_);
+  if (os_context_) OSMesaDestroyContext(Os(os_context_));
+  context_made_ = scene_made_ = false;
+  os_context_ = nullptr;
+}
+
+Image OffscreenRenderer::Render(const mjData* d, const Overlay& overlay) {
+  MakeCurrent();
+  mjr_setBuffer(mjFB_OFFSCREEN, &con_);
+  // mujoco 2.2 takes a non-const mjData here but only reads it
+  mjv_updateScene(model_, const_cast<mjData*>(d), &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
+  for (const Arrow& push : overlay.pushes) AddArrow(push, &scn_);
+  if (overlay.contact_forces) AddContactForces(model_, d, overlay.force_scale, &scn_);
+
+  const mjrRect viewport = {0, 0, width_, height_};
+  mjr_render(viewport, &scn_, &con_);
+  if (!overlay.text.empty()) {
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay.text.c_str(), nullptr, &con_);
+  }
+  mjr_readPixels(bottom_up_.data(), nullptr, viewport, &con_);
+
+  Image image;
+  image.width = width_;
+  image.height = height_;
+  image.rgb.resize(bottom_up_.size());
+  const std::size_t row = 3 * static_cast<std::size_t>(width_);
+  for (int y = 0; y < height_; ++y) {
+    std::memcpy(&image.rgb[y * row], &bottom_up_[(height_ - 1 - y) * row], row);
+  }
+  return image;
+}
+
+}  // namespace hbal
