@@ -8,9 +8,45 @@
 #include <Eigen/SVD>
 
 #include "model/constrained_dynamics.h"
+#include "model/nnls.h"
 #include "model/sole.h"
 
 namespace hbal {
+namespace {
+
+constexpr double kFriction = 1;          // μ of the pyramid the floor can give
+constexpr double kBalanceWeight = 1e6;   // the balance rows against the least-norm rows
+constexpr double kBalanceTolerance = 1e-8;  // relative balance residual of pushing forces
+
+bool InsidePyramids(const Eigen::VectorXd& forces) {
+  for (int c = 0; c < forces.size() / 3; ++c) {
+    const Eigen::Vector3d f = forces.segment<3>(3 * c);
+    if (f.z() < 0 || std::max(std::abs(f.x()), std::abs(f.y())) > kFriction * f.z()) return false;
+  }
+  return true;
+}
+
+// the least-norm corner forces that balance the unactuated rows with every corner in its
+// friction pyramid: f = Eλ, λ ≥ 0 on the pyramid edges (±μ, ±μ, 1), by non-negative least
+// squares with the balance rows weighted far above the norm rows
+Eigen::VectorXd PyramidForces(const Eigen::MatrixXd& balance, const Eigen::VectorXd& load) {
+  const int corners = static_cast<int>(balance.cols()) / 3;
+  Eigen::MatrixXd edges = Eigen::MatrixXd::Zero(3 * corners, 4 * corners);
+  for (int c = 0; c < corners; ++c) {
+    for (int e = 0; e < 4; ++e) {
+      edges.block<3, 1>(3 * c, 4 * c + e) =
+          Eigen::Vector3d(e % 2 ? kFriction : -kFriction, e / 2 ? kFriction : -kFriction, 1);
+    }
+  }
+  const double scale = kBalanceWeight / std::max(balance.norm(), 1e-12);
+  Eigen::MatrixXd C(balance.rows() + 3 * corners, 4 * corners);
+  C << scale * balance * edges, edges;
+  Eigen::VectorXd d(C.rows());
+  d << scale * load, Eigen::VectorXd::Zero(3 * corners);
+  return edges * SolveNnls(C, d).x;
+}
+
+}  // namespace
 
 ContactTorque ComputeContactTorque(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
                                    const Eigen::VectorXd& qvel, const Eigen::VectorXd& qacc,
@@ -30,6 +66,17 @@ ContactTorque ComputeContactTorque(const mjModel* m, mjData* d, const Eigen::Vec
   Eigen::VectorXd load = dyn.M * qacc + dyn.h;
   Eigen::MatrixXd balance = z.transpose() * corner_jac.transpose();
   Eigen::VectorXd forces = balance.completeOrthogonalDecomposition().solve(z.transpose() * load);
+  // a floor only pushes: when the least-norm forces pull or slip, the least-norm forces within
+  // the friction pyramids instead (the same where the first are inside them)
+  // (when no such forces balance the pose, e.g. a com beyond the soles, the least-norm forces
+  // stay and FloorCanHold() says so)
+  if (!InsidePyramids(forces)) {
+    const Eigen::VectorXd unactuated = z.transpose() * load;
+    Eigen::VectorXd pushing = PyramidForces(balance, unactuated);
+    if ((balance * pushing - unactuated).norm() <= kBalanceTolerance * unactuated.norm()) {
+      forces = pushing;
+    }
+  }
   // actuated rows: Sᵀ τ = M θ̈ + h − J_pᵀ f
   ContactTorque result;
   result.corner_forces = forces;

@@ -14,7 +14,10 @@ namespace hbal {
 // and we take the corner forces of least squared magnitude that balance the unactuated rows of
 // eq. (4) at rest (Zᵀh = ZᵀJ_pᵀf, Z spanning the left null space of Sᵀ); τ₀ then follows
 // from the actuated rows, Sᵀτ₀ = h − J_pᵀf. at rest the forces lie in range(J_Cᵀ), which Φ
-// annihilates, so Φ₀Sᵀτ₀ + φ₀ = 0 holds exactly. the same rule gives τᵢ at sampled poses.
+// annihilates, so Φ₀Sᵀτ₀ + φ₀ = 0 holds exactly. when those forces pull on a corner or leave
+// its μ = 1 friction pyramid (a com near a sole's edge), the least-norm forces inside the
+// pyramids are taken instead (non-negative least squares on the pyramid edges; the balance then
+// holds to ~1e-9 relative). the same rule gives τᵢ at sampled poses.
 struct ContactTorque {
   Eigen::VectorXd tau;            // τ, nu
   Eigen::VectorXd corner_forces;  // world-frame force at each sole corner, 3 per corner

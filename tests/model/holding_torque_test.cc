@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "model/pose_ik.h"
 #include "model/robot.h"
 #include "model/sole.h"
 #include "test_paths.h"
@@ -81,6 +82,30 @@ TEST_F(HoldingTorqueTest, OpenLoopHoldForATenthOfASecondMovesNoJointMuch) {
   // measured 1.8e-6 rad and 1e-7 m. (open loop the pose is unstable: by 1 s it falls)
   EXPECT_LE(dq.tail(32).cwiseAbs().maxCoeff(), 1e-4) << "rad";
   EXPECT_LE(dq.head(3).norm(), 1e-5) << "m";
+}
+
+// with the com 0.11 m to the left (3 cm inside the left sole's outer edge) the least-norm corner
+// forces would pull on the right sole's outer corners; the rule then takes the least-norm forces
+// inside the friction pyramids, which a floor can give
+TEST_F(HoldingTorqueTest, ComNearASoleEdgeStillGetsForcesTheFloorCanGive) {
+  PoseSpec spec;
+  spec.com_shift = Eigen::Vector3d(0, 0.11, 0);
+  const VectorXd pose = SolvePoseIk(robot_, spec).qpos;
+  ContactTorque hold = ComputeHoldingTorque(robot_.model(), robot_.data(), pose, both_feet_);
+  EXPECT_TRUE(hold.FloorCanHold());
+  EXPECT_GE(hold.min_normal_force, 0.0);
+  // the balance rows hold to 1e-8 relative (the weighting of the non-negative least squares):
+  // a residual acceleration of a few 1e-6 rad/s², far below what moves the robot in 5 s
+  EXPECT_LE(hold.acceleration_residual, 1e-5);
+  // all the weight is carried, by the left foot mostly
+  double fz = 0, left = 0;
+  for (int c = 0; c < hold.corner_forces.size() / 3; ++c) {
+    fz += hold.corner_forces[3 * c + 2];
+    if (c < 4) left += hold.corner_forces[3 * c + 2];
+  }
+  const double weight = robot_.TotalMass() * 9.81;
+  EXPECT_NEAR(fz, weight, 1e-6 * weight);
+  EXPECT_GT(left, 0.8 * weight);
 }
 
 }  // namespace

@@ -1,0 +1,50 @@
+// inverse kinematics for nominal poses (paper IV-C-2): com, trunk and knee targets relative to a
+// starting pose while the contact bodies keep their world poses.
+#ifndef HBAL_MODEL_POSE_IK_H_
+#define HBAL_MODEL_POSE_IK_H_
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+#include "model/robot.h"
+
+namespace hbal {
+
+// a generated pose: targets relative to a starting pose, with the contact bodies fixed. a zero
+// entry adds no target. entries combine: the pelvis orientation is held when com_shift or
+// knee_bend is set, the chest follows torso_pitch when it is set, and with knee_bend the knees
+// set the com height, so com_shift then moves the com in x, y only (its z must be 0).
+struct PoseSpec {
+  std::string from = "upright";  // keyframe name or "default"
+  // m, world frame; the trunk (pelvis and chest) keeps its orientation
+  Eigen::Vector3d com_shift = Eigen::Vector3d::Zero();
+  // rad, positive = chest bent forward (about world y, toward +x); the com keeps its x, y
+  double torso_pitch = 0;
+  // rad added to both knees; the pelvis keeps its orientation, the com keeps its x, y
+  double knee_bend = 0;
+  // bodies that keep their world pose
+  std::vector<std::string> fixed = {"left_foot", "right_foot"};
+};
+
+struct PoseIkResult {
+  Eigen::VectorXd qpos;
+  double fixed_error = 0;   // largest fixed-body error, m or rad
+  double target_error = 0;  // largest target error, m or rad
+  int iterations = 0;       // gauss-newton steps tried
+};
+
+// every other dof moves as little as possible (damped least change per step). throws Error
+// when the spec is not finite, a target cannot be reached, or a joint leaves its range; the
+// robot's errors for unknown bodies and poses. uses robot.data() as scratch.
+PoseIkResult SolvePoseIk(const Robot& robot, const PoseSpec& spec);
+
+// whole-robot com and its 3 x nv jacobian, at the kinematics in d (mj_kinematics, mj_comPos)
+Eigen::Vector3d CenterOfMass(const mjData* d);
+Eigen::MatrixXd CenterOfMassJacobian(const mjModel* m, mjData* d);
+
+}  // namespace hbal
+
+#endif  // HBAL_MODEL_POSE_IK_H_
