@@ -73,6 +73,24 @@ def main(out):
     fig.tight_layout()
     save(fig, os.path.join(out, "q.png"))
 
+    # the paper's fig. 6-8: the full simulation (left) against the reduced model (right)
+    full, reduced = columns(table, "q"), columns(table, "qred")
+    if reduced:
+        fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True)
+        for ax, names, title in ((axes[0], full, "full (MuJoCo)"),
+                                 (axes[1], reduced, "reduced model (eq. 3)")):
+            shade_pushes(ax, t, table)
+            for name in names:
+                ax.plot(t, table[name], label="q" + name.lstrip("qred"))
+            ax.set_title(title)
+            ax.set_xlabel("time (s)")
+            ax.grid(alpha=0.3)
+        mark_fall(axes[0], out)
+        axes[0].set_ylabel("q")
+        axes[1].legend(ncol=5, fontsize=8)
+        fig.tight_layout()
+        save(fig, os.path.join(out, "q_fidelity.png"))
+
     fig, ax = plt.subplots(figsize=(7, 3.2))
     shade_pushes(ax, t, table)
     for name in [c for c in table if c.startswith("fz_")]:

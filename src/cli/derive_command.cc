@@ -5,11 +5,13 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "cli/names.h"
 #include "model/error.h"
+#include "model/pose_ik.h"
 #include "model/robot.h"
 #include "reduction/model_io.h"
 #include "reduction/reduced_model.h"
@@ -29,6 +31,10 @@ struct DeriveArgs {
   double magnitude = SamplingOptions().magnitude;
   uint64_t seed = SamplingOptions().seed;
   std::string output;
+  // a pose generated from --pose with the contacts fixed
+  std::vector<double> com_shift;
+  double torso_pitch = 0;
+  double knee_bend = 0;
 };
 
 Eigen::VectorXd ReadQposFile(const std::string& path, int nq) {
@@ -60,6 +66,19 @@ void RunDerive(const DeriveArgs& args) {
                                                  : ReadQposFile(args.qpos_file, robot.nq());
   DeriveOptions options;
   options.contacts = SplitNames(args.contacts);
+  if (!args.com_shift.empty() || args.torso_pitch != 0 || args.knee_bend != 0) {
+    if (!args.qpos_file.empty()) throw Error("--qpos-file cannot take a pose ik target");
+    PoseSpec spec;
+    spec.from = args.pose;
+    if (!args.com_shift.empty()) {
+      if (args.com_shift.size() != 3) throw Error("--com-shift needs three numbers, x,y,z");
+      spec.com_shift = Eigen::Vector3d(args.com_shift[0], args.com_shift[1], args.com_shift[2]);
+    }
+    spec.torso_pitch = args.torso_pitch;
+    spec.knee_bend = args.knee_bend;
+    spec.fixed = options.contacts;
+    qpos0 = SolvePoseIk(robot, spec).qpos;
+  }
   options.order = args.order;
   options.method = args.method == "analytic" ? TermsMethod::kAnalytic : TermsMethod::kSampled;
   options.selection = args.largest ? ModeSelection::kLargestSigma : ModeSelection::kSmallestSigma;
@@ -93,6 +112,14 @@ void AddDeriveCommand(CLI::App& app) {
   derive->add_option("--samples", args->samples, "N sample poses for G and C (even, >= 2k)");
   derive->add_option("--magnitude", args->magnitude, "sample standard deviation (rad or m)");
   derive->add_option("--seed", args->seed, "sampling seed");
+  derive->add_option("--com-shift", args->com_shift,
+                     "generate the pose: --pose with the com moved by x,y,z (m), trunk upright")
+      ->delimiter(',')
+      ->expected(3);
+  derive->add_option("--torso-pitch", args->torso_pitch,
+                     "generate the pose: the chest bent forward by this angle (rad), com held");
+  derive->add_option("--knee-bend", args->knee_bend,
+                     "generate the pose: both knees bent by this angle more (rad), com held");
   derive->add_option("-o,--output", args->output, "MODEL.json to write")->required();
   derive->callback([args] { RunDerive(*args); });
 }

@@ -43,6 +43,14 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
   if (expect.tilted_time_max) {
     out.push_back(AtMost("tilted_time_max", result.tilted_time, *expect.tilted_time_max));
   }
+  if (expect.final_com_error_max) {
+    out.push_back(
+        AtMost("final_com_error_max", result.final_com_error, *expect.final_com_error_max));
+  }
+  if (expect.final_joint_error_max) {
+    out.push_back(AtMost("final_joint_error_max", result.final_joint_error,
+                         *expect.final_joint_error_max));
+  }
   if (expect.fall_time_min) {
     const double fall_time = result.fell ? result.fall_time : scenario.duration;
     out.push_back({"fall_time_min", fall_time, *expect.fall_time_min,
@@ -102,6 +110,12 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   json["final_q"] = result.final_q;
   json["foot_tilt_max"] = result.foot_tilt_max;
   json["tilted_time"] = result.tilted_time;
+  json["final_com_error"] = result.final_com_error;
+  json["final_joint_error"] = result.final_joint_error;
+  json["fidelity"] = {
+      {"normalised_rms", std::vector<double>(result.fidelity.begin(), result.fidelity.end())},
+      {"overall", result.fidelity_overall},
+      {"definition", "rms over the controlled run of q_full - q_reduced, over max_t |q_reduced(t)|"}};
   json["solves"] = result.solves;
   json["failed_solves"] = result.failed_solves;
   json["models"] = nlohmann::json::array();

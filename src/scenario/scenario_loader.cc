@@ -106,6 +106,24 @@ class MapReader {
   std::set<std::string> known_;
 };
 
+PoseRef ReadPose(const YAML::Node& node, const std::string& file, const std::string& key) {
+  PoseRef pose;
+  pose.line = node.Mark().line + 1;
+  if (node.IsScalar()) {
+    pose.keyframe = node.as<std::string>();
+    return pose;
+  }
+  MapReader r(node, file, "'" + key + "'");
+  pose.generated = true;
+  r.ReadString("from", &pose.spec.from);
+  pose.keyframe = pose.spec.from;
+  if (r.Has("com_shift")) pose.spec.com_shift = r.Vector3(r.Get("com_shift"), "com_shift");
+  r.ReadNumber("torso_pitch", &pose.spec.torso_pitch);
+  r.ReadNumber("knee_bend", &pose.spec.knee_bend);
+  r.RejectUnknownKeys();
+  return pose;
+}
+
 ControlParameters ReadParameters(MapReader& r, ControlParameters p) {
   r.ReadNonNegative("q_weight", &p.q_weight);
   r.ReadNonNegative("qdot_weight", &p.qdot_weight);
@@ -136,7 +154,9 @@ ControllerSpec ReadController(const YAML::Node& node, const std::string& file) {
   ControllerSpec spec;
   spec.line = r.line();
   r.ReadString("name", &spec.name);
-  r.ReadString("nominal_pose", &spec.nominal_pose);
+  if (r.Has("nominal_pose")) {
+    spec.nominal_pose = ReadPose(r.Get("nominal_pose"), file, "nominal_pose");
+  }
   if (r.Has("contacts")) spec.contacts = r.Strings(r.Get("contacts"), "contacts");
   if (spec.contacts.empty()) r.Fail(node, "'contacts' must name at least one body");
   r.ReadInt("order", &spec.order);
@@ -199,6 +219,8 @@ Expectations ReadExpectations(const YAML::Node& node, const std::string& file) {
   optional("foot_tilt_max", &expect.foot_tilt_max);
   optional("tilted_time_max", &expect.tilted_time_max);
   optional("fall_time_min", &expect.fall_time_min);
+  optional("final_com_error_max", &expect.final_com_error_max);
+  optional("final_joint_error_max", &expect.final_joint_error_max);
   r.ReadPositive("tilt_threshold", &expect.tilt_threshold);
   r.RejectUnknownKeys();
   return expect;
@@ -251,7 +273,9 @@ Scenario LoadScenario(const std::string& path) {
   scenario.robot = robot_path.lexically_normal().string();
   scenario.duration = r.Number(r.Required("duration"), "duration");
   if (!(scenario.duration > 0)) r.Fail(r.Get("duration"), "'duration' must be positive");
-  r.ReadString("initial_pose", &scenario.initial_pose);
+  if (r.Has("initial_pose")) {
+    scenario.initial_pose = ReadPose(r.Get("initial_pose"), path, "initial_pose");
+  }
   YAML::Node controllers = r.Required("controllers");
   if (!controllers.IsSequence() || controllers.size() == 0) {
     r.Fail(controllers, "'controllers' must be a list of at least one controller");

@@ -12,8 +12,11 @@
 
 #include "control/balance_controller.h"
 #include "control/ipopt_qp_solver.h"
+#include "control/reduced_simulation.h"
 #include "model/error.h"
+#include "model/pose_ik.h"
 #include "model/robot.h"
+#include "model/tangent.h"
 
 namespace hbal {
 namespace {
@@ -112,6 +115,15 @@ std::vector<PushArrow> ApplyPushes(const mjModel* m, mjData* d, const std::vecto
   return arrows;
 }
 
+// a keyframe, or a pose generated with `contacts` fixed
+Eigen::VectorXd ResolvePose(const Robot& robot, const PoseRef& pose,
+                            const std::vector<std::string>& contacts) {
+  if (!pose.generated) return robot.PoseQpos(pose.keyframe);
+  PoseSpec spec = pose.spec;
+  spec.fixed = contacts;
+  return SolvePoseIk(robot, spec).qpos;
+}
+
 // the record of a step without control: zero torques
 ControlStep PassiveStep(const mjModel* m, const mjData* d, const ReducedModel& model) {
   ControlStep step;
@@ -160,8 +172,8 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
       options.order = spec.order;
       options.method = spec.method == "analytic" ? TermsMethod::kAnalytic : TermsMethod::kSampled;
       options.sampling = spec.sampling;
-      result.models.push_back(
-          DeriveReducedModel(robot, robot.PoseQpos(spec.nominal_pose), options));
+      result.models.push_back(DeriveReducedModel(
+          robot, ResolvePose(robot, spec.nominal_pose, spec.contacts), options));
       controllers.emplace_back(robot, result.models.back(), spec.parameters,
                                MakeSolver(spec.solver));
     } catch (const Error& e) {
@@ -184,9 +196,10 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   mjData* d = data.get();
   Eigen::VectorXd initial;
   try {
-    initial = robot.PoseQpos(scenario.initial_pose);
+    initial = ResolvePose(robot, scenario.initial_pose, scenario.controllers[0].contacts);
   } catch (const Error& e) {
-    FailAt(scenario, 1, std::string("initial_pose: ") + e.what());
+    FailAt(scenario, std::max(1, scenario.initial_pose.line),
+           std::string("initial_pose: ") + e.what());
   }
   mju_copy(d->qpos, initial.data(), m->nq);
   mju_zero(d->qvel, m->nv);
@@ -197,11 +210,23 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   const ReducedModel& model = controller->model();
   const int k = model.k;
   controller->Reset(d);
+  const ControllerSpec& first = scenario.controllers[0];
+  ReducedSimulation reduced(model.A, model.B, controller->lqr(), m->opt.timestep,
+                            first.parameters.observer_poles[0], first.parameters.observer_poles[1]);
+  {
+    Eigen::VectorXd x0(2 * model.k);
+    x0 << model.ReducedCoordinates(m, initial),
+        model.U.transpose() * Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv);
+    reduced.Reset(x0);
+  }
+  Eigen::VectorXd fidelity_sum = Eigen::VectorXd::Zero(model.k);
+  double reduced_norm_max = 0, difference_sum = 0;
+  long fidelity_steps = 0;
   result.solver = scenario.controllers[0].solver;
 
   Trajectory& trajectory = result.trajectory;
   trajectory.columns = {"time", "controller"};
-  for (const char* prefix : {"q", "qhat", "qdhat", "u", "ua"}) {
+  for (const char* prefix : {"q", "qred", "qhat", "qdhat", "u", "ua"}) {
     for (int i = 1; i <= k; ++i) trajectory.columns.push_back(prefix + std::to_string(i));
   }
   for (const char* column : {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
@@ -265,6 +290,17 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     row.push_back(time);
     row.push_back(0);
     row.insert(row.end(), control.y.begin(), control.y.end());
+    // the reduced model's q at `time`, then one period on
+    const Eigen::VectorXd q_reduced = reduced.state().head(k);
+    row.insert(row.end(), q_reduced.begin(), q_reduced.end());
+    reduced.Step();
+    if (controlled) {
+      const Eigen::VectorXd difference = control.y - q_reduced;
+      fidelity_sum += difference.cwiseAbs2();
+      difference_sum += difference.squaredNorm();
+      reduced_norm_max = std::max(reduced_norm_max, q_reduced.norm());
+      ++fidelity_steps;
+    }
     for (int i = 0; i < k; ++i) row.push_back(control.x_hat[i]);
     for (int i = 0; i < k; ++i) row.push_back(control.x_hat[k + i]);
     row.insert(row.end(), control.u_star.begin(), control.u_star.end());
@@ -312,6 +348,28 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     }
   }
   result.failed_solves = controller->failed_solves();
+  if (fidelity_steps > 0) {
+    const Eigen::VectorXd rms = (fidelity_sum / fidelity_steps).cwiseSqrt();
+    result.fidelity = rms / std::max(reduced_norm_max, 1e-12);
+    result.fidelity_overall =
+        std::sqrt(difference_sum / fidelity_steps) / std::max(reduced_norm_max, 1e-12);
+  }
+  // where it ended against the last controller's nominal pose
+  const ReducedModel& last = result.models.back();
+  MjDataPtr nominal = robot.MakeData();
+  mju_copy(nominal->qpos, last.qpos0.data(), m->nq);
+  mj_kinematics(m, nominal.get());
+  mj_comPos(m, nominal.get());
+  if (result.simulated > 0) {
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    result.final_com_error = (Eigen::Map<const Eigen::Vector3d>(d->subtree_com) -
+                              Eigen::Map<const Eigen::Vector3d>(nominal->subtree_com))
+                                 .norm();
+    const Eigen::VectorXd error =
+        PoseDifference(m, last.qpos0, Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq));
+    result.final_joint_error = error.tail(m->nv - 6).cwiseAbs().maxCoeff();
+  }
   result.timing.wall_seconds = wall_us * 1e-6;
   return result;
 }

@@ -38,6 +38,12 @@ struct RunResult {
   double final_q = 0;      // |q| at the end
   double foot_tilt_max = 0;
   double tilted_time = 0;  // s with a contact sole tilted over the threshold
+  double final_com_error = 0;    // m, |com − com of the last controller's nominal pose|
+  double final_joint_error = 0;  // rad, max over hinges of |θ ⊖ θ_ref| at the end
+  // the reduced model under the same controller from the same start (first controller): per
+  // mode, the rms over the controlled run of q_full − q_reduced, over max_t |q_reduced(t)|
+  Eigen::VectorXd fidelity;
+  double fidelity_overall = 0;  // rms of |q_full − q_reduced| over max |q_reduced|
   int solves = 0, failed_solves = 0;
   std::string solver;  // the torque optimisation backend
   std::vector<ReducedModel> models;  // one per controller

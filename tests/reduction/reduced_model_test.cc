@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "model/error.h"
+#include "model/pose_ik.h"
 #include "model/robot.h"
 #include "model/sole.h"
 #include "model/tangent.h"
@@ -239,6 +240,40 @@ TEST(ReducedModelOtherRobotTest, DerivesForAnotherBiped) {
   EXPECT_EQ(model.rank, 6);
   EXPECT_LE(model.G_relative_difference, 0.01);
   EXPECT_GT(std::abs(model.com_directions.col(0).normalized().x()), 0.9);
+}
+
+}  // namespace
+}  // namespace hbal
+
+namespace hbal {
+namespace {
+
+// the vertical com mode and its rank (paper IV-C-2: sixth with bent knees, not among the first
+// eight with straight knees): the mode with the largest vertical com shift per unit q
+int VerticalModeRank(const ReducedModel& model) {
+  int best = 0;
+  for (int i = 1; i < model.k; ++i) {
+    if (std::abs(model.com_directions(2, i)) > std::abs(model.com_directions(2, best))) best = i;
+  }
+  return best + 1;
+}
+
+TEST(BentKneeModelTest, BendingTheKneesBringsTheVerticalModeUp) {
+  Robot robot = Robot::Load(testing::HumanoidPath());
+  DeriveOptions options;
+  options.contacts = {"left_foot", "right_foot"};
+  options.order = 12;
+  options.sampling.samples = 24;
+  ReducedModel upright = DeriveReducedModel(robot, robot.PoseQpos("upright"), options);
+  PoseSpec bent;
+  bent.knee_bend = 0.3;  // knees 0.6 rad
+  ReducedModel bent_model = DeriveReducedModel(robot, SolvePoseIk(robot, bent).qpos, options);
+  // measured: tenth at upright (knees 0.3 rad), sixth with knees 0.6 rad
+  EXPECT_GT(VerticalModeRank(upright), 8);
+  EXPECT_EQ(VerticalModeRank(bent_model), 6);
+  // and it is a vertical mode: over 90% of its com shift is along z
+  const Eigen::Vector3d com = bent_model.com_directions.col(5);
+  EXPECT_GT(std::abs(com.z()), 0.9 * com.norm());
 }
 
 }  // namespace

@@ -143,6 +143,11 @@ INSTANTIATE_TEST_SUITE_P(
                    true},
         BrokenCase{"unknown_pose", "    nominal_pose: upright", "    nominal_pose: crouch",
                    "unknown pose 'crouch'", 6, true},
+        BrokenCase{"pose_spec_unknown_key", "    nominal_pose: upright",
+                   "    nominal_pose: {from: upright, lean: 1}", "unknown key 'lean'", 7},
+        BrokenCase{"pose_out_of_reach", "    nominal_pose: upright",
+                   "    nominal_pose: {from: upright, com_shift: [0, 0.5, 0]}", "cannot be reached",
+                   6, true},
         BrokenCase{"missing_robot_file", "robot: ROBOT", "robot: nowhere.xml", "cannot open", 0,
                    true}),
     [](const ::testing::TestParamInfo<BrokenCase>& info) { return std::string(info.param.name); });
