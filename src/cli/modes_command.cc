@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/modes_figure.h"
 #include "reduction/model_io.h"
 #include "reduction/reduced_model.h"
 
@@ -17,6 +18,7 @@ constexpr int kTopJoints = 4;
 
 struct ModesArgs {
   std::string model;
+  std::string render;  // png of the paper's fig. 2, if given
 };
 
 void RunModes(const ModesArgs& args) {
@@ -41,6 +43,10 @@ void RunModes(const ModesArgs& args) {
     }
     std::printf("\n");
   }
+  if (!args.render.empty()) {
+    RenderModesFigure(model, args.render);
+    std::printf("wrote %s\n", args.render.c_str());
+  }
 }
 
 }  // namespace
@@ -49,6 +55,8 @@ void AddModesCommand(CLI::App& app) {
   auto args = std::make_shared<ModesArgs>();
   CLI::App* modes = app.add_subcommand("modes", "print what each mode of MODEL.json does");
   modes->add_option("model", args->model, "MODEL.json written by hbal derive")->required();
+  modes->add_option("--render", args->render,
+                    "PNG of the modes like the paper's fig. 2 (the first eight)");
   modes->callback([args] { RunModes(*args); });
 }
 

@@ -33,4 +33,19 @@ grep -E '^mode 2:.*along \([+-]0\.[0-9]{3} [+-](0\.9[0-9]{2}|1\.000) ' <<<"$mode
 "$hbal" derive "$repo/mjcf/humanoid.xml" --pose upright --contacts left_foot,right_foot \
   --order 5 -o "$tmp/again.json" >/dev/null
 cmp -s "$tmp/model.json" "$tmp/again.json" || { echo "derive is not deterministic"; exit 1; }
+# the paper's fig. 2: one png of the five modes, and a clear error for a folder that is not there
+"$hbal" modes "$tmp/model.json" --render "$tmp/modes.png" >/dev/null || { echo "modes --render failed"; exit 1; }
+python3 - "$tmp/modes.png" <<'PY' || exit 1
+import struct, sys
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a png"
+width, height = struct.unpack(">II", data[16:24])
+# five panels drawn: a few hundred pixels each way and more than blank-image bytes
+assert width > 500 and height > 300 and len(data) > 20000, (width, height, len(data))
+print("modes.png ok", width, height, len(data))
+PY
+err=$("$hbal" modes "$tmp/model.json" --render "$tmp/no/such/dir/modes.png" 2>&1 >/dev/null) && {
+  echo "modes --render into a missing folder succeeded"; exit 1; }
+grep -q "no/such/dir" <<<"$err" || { echo "error does not name the path: $err"; exit 1; }
+[ -z "$(find "$tmp" -name '*.tmp*')" ] || { echo "temporary files left"; exit 1; }
 echo "ok"
