@@ -49,6 +49,9 @@ class BalanceController {
   // the reference pose of eq. (31), θ₀ of the model unless set
   void set_reference_pose(const Eigen::VectorXd& qpos) { reference_ = qpos; }
 
+  // logs every qp and its solution (nullptr: none)
+  void set_qp_log(std::vector<LoggedQp>* log) { optimizer_.set_log(log); }
+
   const ReducedModel& model() const { return model_; }
   const LinearQuadraticRegulatorResult& lqr() const { return lqr_; }
   const Observer& observer() const { return observer_; }

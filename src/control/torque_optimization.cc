@@ -80,6 +80,7 @@ QuadraticProgram TorqueOptimizer::Formulate(const TorqueProblemTerms& terms) con
 TorqueSolution TorqueOptimizer::Solve(const TorqueProblemTerms& terms) {
   QuadraticProgram qp = Formulate(terms);
   QpSolution solution = solver_->Solve(qp);
+  if (log_) log_->push_back({qp, solution});
   TorqueSolution result;
   result.status = solution.status;
   if (solution.status != QpStatus::kSolved) return result;

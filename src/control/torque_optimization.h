@@ -44,6 +44,12 @@ struct TorqueSolution {
 // contact constraint (6), J_Cθ̈ + J̇_Cθ̇ = 0, so that the expected forces are the ones that keep
 // the soles in place; every corner force in its friction pyramid with f_z ≥ 0, which puts the
 // centre of pressure inside each sole.
+// one solved problem, for cross-checking backends on the problems of a real run
+struct LoggedQp {
+  QuadraticProgram qp;
+  QpSolution solution;
+};
+
 class TorqueOptimizer {
  public:
   // input_map: ÛᵀSᵀ (k x nu); tau0: τ₀
@@ -54,12 +60,15 @@ class TorqueOptimizer {
   QuadraticProgram Formulate(const TorqueProblemTerms& terms) const;
   TorqueSolution Solve(const TorqueProblemTerms& terms);
   const QpSolver& solver() const { return *solver_; }
+  // every later Solve appends its problem and solution here (nullptr: none)
+  void set_log(std::vector<LoggedQp>* log) { log_ = log; }
 
  private:
   Eigen::MatrixXd input_map_;
   Eigen::VectorXd tau0_;
   TorqueWeights weights_;
   std::unique_ptr<QpSolver> solver_;
+  std::vector<LoggedQp>* log_ = nullptr;
 };
 
 }  // namespace hbal

@@ -112,10 +112,15 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   json["tilted_time"] = result.tilted_time;
   json["final_com_error"] = result.final_com_error;
   json["final_joint_error"] = result.final_joint_error;
-  json["fidelity"] = {
-      {"normalised_rms", std::vector<double>(result.fidelity.begin(), result.fidelity.end())},
-      {"overall", result.fidelity_overall},
-      {"definition", "rms over the controlled run of q_full - q_reduced, over max_t |q_reduced(t)|"}};
+  if (result.fidelity.size() > 0) {
+    json["fidelity"] = {
+        {"normalised_rms", std::vector<double>(result.fidelity.begin(), result.fidelity.end())},
+        {"overall", result.fidelity_overall},
+        {"definition",
+         "rms over the controlled run of q_full - q_reduced, over max_t |q_reduced(t)|"}};
+  } else {
+    json["fidelity"] = nullptr;  // the reduced model never moved: nothing to compare
+  }
   json["solves"] = result.solves;
   json["failed_solves"] = result.failed_solves;
   json["models"] = nlohmann::json::array();

@@ -30,7 +30,7 @@ struct ControllerSpec {
   std::vector<std::string> contacts = {"left_foot", "right_foot"};
   int order = 5;                           // k
   std::string method = "sampled";          // how Ĝ, Ĉ are computed
-  std::string solver = "ipopt";            // torque optimisation backend
+  std::string solver = "active_set";       // torque optimisation backend: active_set or ipopt
   SamplingOptions sampling;
   ControlParameters parameters;
   int line = 0;  // where it stands in the file, for errors found later

@@ -166,7 +166,9 @@ ControllerSpec ReadController(const YAML::Node& node, const std::string& file) {
     r.Fail(r.Get("method"), "'method' must be sampled or analytic");
   }
   r.ReadString("solver", &spec.solver);
-  if (spec.solver != "ipopt") r.Fail(r.Get("solver"), "'solver' must be ipopt");
+  if (spec.solver != "ipopt" && spec.solver != "active_set") {
+    r.Fail(r.Get("solver"), "'solver' must be active_set or ipopt");
+  }
   r.ReadInt("samples", &spec.sampling.samples);
   r.ReadPositive("magnitude", &spec.sampling.magnitude);
   if (r.Has("seed")) {

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "control/active_set_qp_solver.h"
 #include "control/balance_controller.h"
 #include "control/ipopt_qp_solver.h"
 #include "control/reduced_simulation.h"
@@ -33,6 +34,7 @@ double MicrosecondsSince(std::chrono::steady_clock::time_point start) {
 
 std::unique_ptr<QpSolver> MakeSolver(const std::string& name) {
   if (name == "ipopt") return std::make_unique<IpoptQpSolver>();
+  if (name == "active_set") return std::make_unique<ActiveSetQpSolver>();
   throw Error("unknown solver '" + name + "'");
 }
 
@@ -210,6 +212,7 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   const ReducedModel& model = controller->model();
   const int k = model.k;
   controller->Reset(d);
+  controller->set_qp_log(callbacks.qp_log);
   const ControllerSpec& first = scenario.controllers[0];
   ReducedSimulation reduced(model.A, model.B, controller->lqr(), m->opt.timestep,
                             first.parameters.observer_poles[0], first.parameters.observer_poles[1]);
@@ -348,11 +351,11 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     }
   }
   result.failed_solves = controller->failed_solves();
-  if (fidelity_steps > 0) {
+  // undefined when the reduced model never moves (a push it does not see, from rest)
+  if (fidelity_steps > 0 && reduced_norm_max > 1e-9) {
     const Eigen::VectorXd rms = (fidelity_sum / fidelity_steps).cwiseSqrt();
-    result.fidelity = rms / std::max(reduced_norm_max, 1e-12);
-    result.fidelity_overall =
-        std::sqrt(difference_sum / fidelity_steps) / std::max(reduced_norm_max, 1e-12);
+    result.fidelity = rms / reduced_norm_max;
+    result.fidelity_overall = std::sqrt(difference_sum / fidelity_steps) / reduced_norm_max;
   }
   // where it ended against the last controller's nominal pose
   const ReducedModel& last = result.models.back();

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
+#include "control/torque_optimization.h"
 #include "reduction/reduced_model.h"
 #include "scenario/scenario.h"
 
@@ -43,7 +44,7 @@ struct RunResult {
   // the reduced model under the same controller from the same start (first controller): per
   // mode, the rms over the controlled run of q_full − q_reduced, over max_t |q_reduced(t)|
   Eigen::VectorXd fidelity;
-  double fidelity_overall = 0;  // rms of |q_full − q_reduced| over max |q_reduced|
+  double fidelity_overall = -1;  // rms of |q_full − q_reduced| over max |q_reduced|; −1: none
   int solves = 0, failed_solves = 0;
   std::string solver;  // the torque optimisation backend
   std::vector<ReducedModel> models;  // one per controller
@@ -64,6 +65,8 @@ struct RunCallbacks {
       on_step;
   // progress, every simulated 0.1 s
   std::function<void(double time, double duration)> on_progress;
+  // every torque optimisation of the run, for cross-checking qp backends (nullptr: none)
+  std::vector<LoggedQp>* qp_log = nullptr;
 };
 
 // runs the whole duration; once the robot has fallen the controller is switched off (zero
