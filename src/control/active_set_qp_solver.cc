@@ -404,7 +404,7 @@ struct ActiveSetQpSolver::Workspace {
   VectorXd t;
 
   MatrixXd h_block[3][3];  // (H + Hᵀ)/2 by groups, x ≤ y
-  VectorXd h_diagonal[3];  // of a diagonal block that is diagonal, instead
+  VectorXd h_diagonal[3];  // H_xx when nothing is off its diagonal (h_block[x][x] unused)
   bool nonzero[3][3] = {};
   bool diagonal[3] = {};
   bool have_z_single = false;
@@ -730,10 +730,11 @@ bool ActiveSetQpSolver::Workspace::Condense() {
   l_untouched = G(untouched, untouched);
   if (!Cholesky(&l_untouched)) return false;
   const auto L = l_untouched.triangularView<Eigen::Lower>();
-  coupling = G(untouched, touched);
-  L.solveInPlace(coupling);
   k_a = a(untouched);
   L.solveInPlace(k_a);
+  coupling = G(untouched, touched);
+  if (touched.empty()) return true;
+  L.solveInPlace(coupling);
   S.selfadjointView<Eigen::Lower>().rankUpdate(coupling.transpose(), -1);
   a_s.noalias() -= coupling.transpose() * k_a;
   return true;
@@ -744,7 +745,7 @@ void ActiveSetQpSolver::Workspace::Expand(const VectorXd& z_touched, VectorXd* x
   z_full.resize(free);
   z_full(touched) = z_touched;
   if (!untouched.empty()) {
-    k_a.noalias() += coupling * z_touched;
+    if (!touched.empty()) k_a.noalias() += coupling * z_touched;
     l_untouched.triangularView<Eigen::Lower>().transpose().solveInPlace(k_a);
     z_full(untouched) = -k_a;
   }
