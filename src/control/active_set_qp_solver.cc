@@ -39,18 +39,6 @@ constexpr double kSingular = 1e-14;
 // products loop over the left factor's nonzeros when at most this fraction of it is nonzero
 constexpr double kSparse = 0.25;
 
-// largest |entry| of the right-hand sides and finite bounds
-double RightHandSideScale(const QuadraticProgram& qp) {
-  double scale = 0;
-  if (qp.b_eq.size() > 0) scale = std::max(scale, qp.b_eq.cwiseAbs().maxCoeff());
-  if (qp.b_in.size() > 0) scale = std::max(scale, qp.b_in.cwiseAbs().maxCoeff());
-  for (Eigen::Index i = 0; i < qp.g.size(); ++i) {
-    if (std::isfinite(qp.lower[i])) scale = std::max(scale, std::abs(qp.lower[i]));
-    if (std::isfinite(qp.upper[i])) scale = std::max(scale, std::abs(qp.upper[i]));
-  }
-  return scale;
-}
-
 // out += a b, over a's nonzeros when a is sparse (b's rows are contiguous)
 void AddProduct(const MatrixXd& a, const RowMatrix& b, RowMatrix* out) {
   if (a.size() == 0 || b.cols() == 0) return;
@@ -794,7 +782,7 @@ QpSolution ActiveSetQpSolver::Solve(const QuadraticProgram& qp) {
       return solution;
     }
   }
-  const double tolerance = options_.feasibility_tolerance * (1 + RightHandSideScale(qp));
+  const double tolerance = options_.feasibility_tolerance * (1 + qp.RightHandSideScale());
   if (!w.Eliminate(qp, tolerance)) {
     solution.status = QpStatus::kInfeasible;
     return solution;

@@ -208,18 +208,6 @@ class QpNlp : public Ipopt::TNLP {
   Eigen::VectorXd x_, z_lower_, z_upper_, lambda_;
 };
 
-// largest |entry| of the right-hand sides and finite bounds, the scale of the rounding in A x − b
-double RightHandSideScale(const QuadraticProgram& qp) {
-  double scale = 0;
-  if (qp.b_eq.size() > 0) scale = std::max(scale, qp.b_eq.cwiseAbs().maxCoeff());
-  if (qp.b_in.size() > 0) scale = std::max(scale, qp.b_in.cwiseAbs().maxCoeff());
-  for (Eigen::Index i = 0; i < qp.g.size(); ++i) {
-    if (std::isfinite(qp.lower[i])) scale = std::max(scale, std::abs(qp.lower[i]));
-    if (std::isfinite(qp.upper[i])) scale = std::max(scale, std::abs(qp.upper[i]));
-  }
-  return scale;
-}
-
 }  // namespace
 
 class IpoptQpSolver::Impl {
@@ -345,7 +333,7 @@ QpSolution IpoptQpSolver::Solve(const QuadraticProgram& qp) {
     }
   }
   const double tolerance =
-      10 * options_.feasibility_tolerance + 1e-12 * (1 + RightHandSideScale(qp));
+      10 * options_.feasibility_tolerance + 1e-12 * (1 + qp.RightHandSideScale());
 
   // nothing for ipopt to vary (it would stop on too few degrees of freedom): x is the bounds
   if ((qp.lower.array() == qp.upper.array()).all()) {

@@ -17,6 +17,17 @@ double QuadraticProgram::Violation(const Eigen::VectorXd& x) const {
   return worst;
 }
 
+double QuadraticProgram::RightHandSideScale() const {
+  double scale = 0;
+  if (b_eq.size() > 0) scale = std::max(scale, b_eq.cwiseAbs().maxCoeff());
+  if (b_in.size() > 0) scale = std::max(scale, b_in.cwiseAbs().maxCoeff());
+  for (Eigen::Index i = 0; i < g.size(); ++i) {
+    if (std::isfinite(lower[i])) scale = std::max(scale, std::abs(lower[i]));
+    if (std::isfinite(upper[i])) scale = std::max(scale, std::abs(upper[i]));
+  }
+  return scale;
+}
+
 const char* QpStatusName(QpStatus status) {
   switch (status) {
     case QpStatus::kSolved:

@@ -23,6 +23,8 @@ struct QuadraticProgram {
   double Objective(const Eigen::VectorXd& x) const { return 0.5 * x.dot(H * x) + g.dot(x); }
   // largest violation of any constraint at x (0 when feasible)
   double Violation(const Eigen::VectorXd& x) const;
+  // largest |entry| of the right-hand sides and finite bounds: the scale of rounding in A x − b
+  double RightHandSideScale() const;
 };
 
 enum class QpStatus { kSolved, kInfeasible, kFailed };

@@ -326,7 +326,7 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     result.q_max = std::max(result.q_max, q_norm);
     result.final_q = q_norm;
     bool tilted = false;
-    for (int body : robot.BodyIds(model.contacts)) {
+    for (int body : model.contact_bodies) {
       const double tilt = std::acos(std::clamp(d->xmat[9 * body + 8], -1.0, 1.0));
       result.foot_tilt_max = std::max(result.foot_tilt_max, tilt);
       tilted = tilted || tilt > scenario.expect.tilt_threshold;
