@@ -37,6 +37,7 @@ struct Targets {
   int com_rows = 0;  // 0, 2 (x, y held) or 3 (shifted)
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
   std::vector<BodyPose> orientations;  // rotation rows only
+  std::vector<BodyPose> poses;         // position and rotation rows (moved bodies)
   std::vector<int> joints;             // hinge or slide joints with a target value
   std::vector<double> joint_values;
   std::vector<TargetGroup> groups;
@@ -84,6 +85,11 @@ std::string Describe(const PoseSpec& spec) {
   }
   if (spec.torso_pitch != 0) items.push_back("torso_pitch " + Format(spec.torso_pitch));
   if (spec.knee_bend != 0) items.push_back("knee_bend " + Format(spec.knee_bend));
+  for (const BodyShift& move : spec.body_shift) {
+    const Eigen::Vector3d& b = move.shift;
+    items.push_back(move.body + " shift [" + Format(b[0]) + ", " + Format(b[1]) + ", " +
+                    Format(b[2]) + "]");
+  }
   return items.empty() ? "the from pose" : Join(items);
 }
 
@@ -114,20 +120,21 @@ Targets MakeTargets(const Robot& robot, const PoseSpec& spec, const Eigen::Vecto
   const bool shift = (spec.com_shift.array() != 0).any();
   const bool pitch = spec.torso_pitch != 0;
   const bool bend = spec.knee_bend != 0;
+  const bool move = !spec.body_shift.empty();
   const Eigen::Vector4d identity(1, 0, 0, 0);
 
   Targets targets;
-  if (shift || pitch || bend) {
+  if (shift || pitch || bend || move) {
     // the knees set the com height; otherwise com_shift does
-    targets.com_rows = shift && !bend ? 3 : 2;
+    targets.com_rows = (shift || move) && !bend ? 3 : 2;
     targets.com = CenterOfMass(d) + spec.com_shift;
     AddGroup(&targets, targets.com_rows == 3 ? "com" : "com x, y", "m", targets.com_rows);
   }
-  if (shift || bend) {
+  if (shift || bend || move) {
     targets.orientations.push_back(RotatedOrientation(d, robot.BodyId("pelvis"), identity));
     AddGroup(&targets, "pelvis orientation", "rad", 3);
   }
-  if (shift || pitch) {
+  if (shift || pitch || move) {
     // about world y: positive tips the chest's z axis toward +x
     double half = 0.5 * spec.torso_pitch;
     Eigen::Vector4d rotation(std::cos(half), 0, std::sin(half), 0);
@@ -141,6 +148,12 @@ Targets MakeTargets(const Robot& robot, const PoseSpec& spec, const Eigen::Vecto
       targets.joint_values.push_back(from[m->jnt_qposadr[joint]] + spec.knee_bend);
       AddGroup(&targets, name, "rad", 1);
     }
+  }
+  for (const BodyShift& body_shift : spec.body_shift) {
+    BodyPose pose = RotatedOrientation(d, robot.BodyId(body_shift.body), identity);
+    pose.pos += body_shift.shift;
+    targets.poses.push_back(pose);
+    AddGroup(&targets, body_shift.body + " pose", "m, rad", 6);
   }
   return targets;
 }
@@ -164,6 +177,11 @@ Residual Evaluate(const mjModel* m, mjData* d, const Targets& targets,
     mj_jacBody(m, d, nullptr, jacr.data(), target.body);
     r.target_jac.middleRows(row, 3) = jacr;
     row += 3;
+  }
+  for (const BodyPose& target : targets.poses) {
+    r.target.segment<6>(row) = PoseError(d, {target});
+    r.target_jac.middleRows(row, 6) = ContactJacobian(m, d, {target.body});
+    row += 6;
   }
   for (size_t i = 0; i < targets.joints.size(); ++i, ++row) {
     int joint = targets.joints[i];
@@ -272,9 +290,18 @@ PoseIkResult SolvePoseIk(const Robot& robot, const PoseSpec& spec) {
     throw Error("pose ik: " + Describe(spec) + ": knee_bend sets the com height, so com_shift " +
                 "needs z = 0 with it");
   }
+  for (const BodyShift& move : spec.body_shift) {
+    if (!move.shift.allFinite()) throw Error("pose ik: " + Describe(spec) + " is not finite");
+    if (std::find(spec.fixed.begin(), spec.fixed.end(), move.body) != spec.fixed.end()) {
+      throw Error("pose ik: " + move.body + " cannot be both fixed and shifted");
+    }
+  }
   const mjModel* m = robot.model();
   mjData* d = robot.data();
-  const Eigen::VectorXd from = robot.PoseQpos(spec.from);
+  const Eigen::VectorXd from = spec.from_qpos.size() ? spec.from_qpos : robot.PoseQpos(spec.from);
+  if (from.size() != m->nq || !from.allFinite()) {
+    throw Error("pose ik: the from pose '" + spec.from + "' is not a finite qpos of the robot");
+  }
   const std::vector<int> fixed_bodies = robot.BodyIds(spec.fixed);
   const std::vector<BodyPose> fixed = BodyPoses(m, d, from, fixed_bodies);
   const Targets targets = MakeTargets(robot, spec, from);

@@ -258,6 +258,40 @@ TEST_F(PoseIkTest, CombinedTargetsAreMetTogether) {
       << ErrorOf(spec);
 }
 
+TEST_F(PoseIkTest, BodyShiftMovesTheSwingFootFromAnotherGeneratedPose) {
+  // stepping: com over the left foot with bent knees (straight ones leave the stance knee no
+  // room to extend), then the right foot lifted and moved forward from there
+  PoseSpec over_left;
+  over_left.com_shift = Vector3d(0, 0.09, 0);
+  over_left.knee_bend = 0.3;
+  const VectorXd start = SolvePoseIk(robot_, over_left).qpos;
+  PoseSpec swing;
+  swing.from = "over_left";
+  swing.from_qpos = start;
+  swing.fixed = {"left_foot"};
+  swing.body_shift = {{"right_foot", Vector3d(0.1, 0, 0.03)}};
+  PoseIkResult result = SolvePoseIk(robot_, swing);
+  const std::vector<int> right = robot_.BodyIds({"right_foot"});
+  const std::vector<int> left = robot_.BodyIds({"left_foot"});
+  std::vector<BodyPose> target = BodyPoses(m_, d_, start, right);
+  target[0].pos += Vector3d(0.1, 0, 0.03);
+  BodyPoses(m_, d_, result.qpos, {});
+  // the bound on a pose target; the sole stays parallel to the floor to the same bound
+  EXPECT_LE(PoseError(d_, target).lpNorm<Eigen::Infinity>(), 1e-4);
+  std::vector<BodyPose> stance = BodyPoses(m_, d_, start, left);
+  BodyPoses(m_, d_, result.qpos, {});
+  // the fixed foot is a hard constraint, met to round-off
+  EXPECT_LE(PoseError(d_, stance).lpNorm<Eigen::Infinity>(), 1e-9);
+  // the com keeps its x, y over the stance foot
+  EXPECT_LE((Com(result.qpos) - Com(start)).head<2>().norm(), 1e-4);
+  // a body cannot be fixed and moved; an unknown body is named
+  swing.fixed = {"left_foot", "right_foot"};
+  EXPECT_NE(ErrorOf(swing).find("both fixed and shifted"), std::string::npos) << ErrorOf(swing);
+  swing.fixed = {"left_foot"};
+  swing.body_shift[0].body = "tail";
+  EXPECT_NE(ErrorOf(swing).find("tail"), std::string::npos) << ErrorOf(swing);
+}
+
 TEST_F(PoseIkTest, IsDeterministic) {
   PoseSpec spec;
   spec.com_shift = Vector3d(0, 0.11, 0);
