@@ -57,7 +57,8 @@ BalanceController::BalanceController(const Robot& robot, const ReducedModel& mod
 
 void BalanceController::Reset(const mjData* measured) {
   Eigen::Map<const Eigen::VectorXd> qpos(measured->qpos, m_->nq);
-  observer_.Reset(model_.ReducedCoordinates(m_, qpos));
+  Eigen::Map<const Eigen::VectorXd> qvel(measured->qvel, m_->nv);
+  observer_.Reset(model_.ReducedCoordinates(m_, qpos), model_.U.transpose() * qvel);
 }
 
 ControlStep BalanceController::Step(const mjData* measured) {

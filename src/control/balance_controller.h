@@ -38,7 +38,7 @@ class BalanceController {
   BalanceController(const Robot& robot, const ReducedModel& model,
                     const ControlParameters& parameters, std::unique_ptr<QpSolver> solver);
 
-  // starts the observer at the measured pose with zero velocity
+  // starts the observer at the measured pose and joint velocities, q̂ = Ûᵀ(θ ⊖ θ₀), q̂̇ = Ûᵀθ̇
   void Reset(const mjData* measured);
   // one control period from measured qpos, qvel; a failed qp keeps the last good torques
   ControlStep Step(const mjData* measured);

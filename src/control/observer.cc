@@ -54,9 +54,10 @@ Observer::Observer(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt
   x_hat_ = x_bar_;
 }
 
-void Observer::Reset(const Eigen::VectorXd& q) {
+void Observer::Reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) {
   x_bar_.setZero();
   x_bar_.head(k_) = q;
+  if (qdot.size()) x_bar_.tail(k_) = qdot;
   x_hat_ = x_bar_;
 }
 

@@ -27,8 +27,8 @@ class Observer {
   // A, B: the reduced model (eq. 3); s1, s2: continuous-time poles (1/s), z = exp(s dt)
   Observer(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, double dt, double s1, double s2);
 
-  // x̄ = (q, 0)
-  void Reset(const Eigen::VectorXd& q);
+  // x̄ = (q, q̇), q̇ = 0 when not given
+  void Reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot = Eigen::VectorXd());
   // x̂ from the prediction and the measured q, returned
   const Eigen::VectorXd& Correct(const Eigen::VectorXd& y);
   // x̄ for the next period from x̂ and the input applied during this one

@@ -51,6 +51,24 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
     out.push_back(AtMost("final_joint_error_max", result.final_joint_error,
                          *expect.final_joint_error_max));
   }
+  if (expect.switches_min) {
+    const int made = static_cast<int>(result.switches.size());
+    out.push_back({"switches_min", static_cast<double>(made),
+                   static_cast<double>(*expect.switches_min), made >= *expect.switches_min});
+  }
+  for (const auto& [body, distance] : expect.forward_min) {
+    for (const auto& [name, moved] : result.forward_motion) {
+      if (name == body) out.push_back({"forward_min " + body, moved, distance, moved >= distance});
+    }
+  }
+  for (const std::string& body : expect.final_support) {
+    for (const auto& [name, fz] : result.final_fz) {
+      if (name == body) {
+        out.push_back({"final_support " + body, fz, scenario.switching.land_force,
+                       fz > scenario.switching.land_force});
+      }
+    }
+  }
   if (expect.fall_time_min) {
     const double fall_time = result.fell ? result.fall_time : scenario.duration;
     out.push_back({"fall_time_min", fall_time, *expect.fall_time_min,
@@ -121,6 +139,17 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   } else {
     json["fidelity"] = nullptr;  // the reduced model never moved: nothing to compare
   }
+  json["switches"] = nlohmann::json::array();
+  for (const SwitchEvent& event : result.switches) {
+    json["switches"].push_back({{"time", event.time},
+                                {"from", scenario.controllers[event.from].name},
+                                {"to", scenario.controllers[event.to].name},
+                                {"kind", SwitchKindName(event.kind)}});
+  }
+  json["forward_motion"] = nlohmann::json::object();
+  for (const auto& [body, moved] : result.forward_motion) json["forward_motion"][body] = moved;
+  json["final_fz"] = nlohmann::json::object();
+  for (const auto& [body, fz] : result.final_fz) json["final_fz"][body] = fz;
   json["solves"] = result.solves;
   json["failed_solves"] = result.failed_solves;
   json["models"] = nlohmann::json::array();

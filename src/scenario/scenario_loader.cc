@@ -120,6 +120,16 @@ PoseRef ReadPose(const YAML::Node& node, const std::string& file, const std::str
   if (r.Has("com_shift")) pose.spec.com_shift = r.Vector3(r.Get("com_shift"), "com_shift");
   r.ReadNumber("torso_pitch", &pose.spec.torso_pitch);
   r.ReadNumber("knee_bend", &pose.spec.knee_bend);
+  if (r.Has("body_shift")) {
+    YAML::Node shifts = r.Get("body_shift");
+    if (!shifts.IsMap() || shifts.size() == 0) {
+      r.Fail(shifts, "'body_shift' must map body names to [x, y, z]");
+    }
+    for (const auto& entry : shifts) {
+      pose.spec.body_shift.push_back(
+          {entry.first.as<std::string>(), r.Vector3(entry.second, "body_shift")});
+    }
+  }
   r.RejectUnknownKeys();
   return pose;
 }
@@ -223,9 +233,44 @@ Expectations ReadExpectations(const YAML::Node& node, const std::string& file) {
   optional("fall_time_min", &expect.fall_time_min);
   optional("final_com_error_max", &expect.final_com_error_max);
   optional("final_joint_error_max", &expect.final_joint_error_max);
+  if (r.Has("switches_min")) {
+    int switches = 0;
+    r.ReadInt("switches_min", &switches);
+    if (switches < 0) r.Fail(r.Get("switches_min"), "'switches_min' must not be negative");
+    expect.switches_min = switches;
+  }
+  if (r.Has("forward_min")) {
+    YAML::Node bodies = r.Get("forward_min");
+    if (!bodies.IsMap()) r.Fail(bodies, "'forward_min' must map body names to distances");
+    for (const auto& entry : bodies) {
+      expect.forward_min.push_back(
+          {entry.first.as<std::string>(), r.Number(entry.second, "forward_min")});
+    }
+  }
+  if (r.Has("final_support")) {
+    expect.final_support = r.Strings(r.Get("final_support"), "final_support");
+  }
   r.ReadPositive("tilt_threshold", &expect.tilt_threshold);
   r.RejectUnknownKeys();
   return expect;
+}
+
+SwitchingSpec ReadSwitching(const YAML::Node& node, const std::string& file) {
+  MapReader r(node, file, "'switching'");
+  SwitchingSpec spec;
+  spec.line = r.line();
+  r.ReadNonNegative("lift_force", &spec.lift_force);
+  r.ReadNonNegative("land_force", &spec.land_force);
+  r.ReadInt("frames", &spec.frames);
+  if (spec.frames < 1) r.Fail(r.Get("frames"), "'frames' must be at least 1");
+  r.ReadPositive("joint_error", &spec.joint_error);
+  r.ReadNonNegative("ramp_lift_below", &spec.ramp_lift_below);
+  r.ReadNonNegative("ramp_land_above", &spec.ramp_land_above);
+  r.ReadPositive("ramp_time", &spec.ramp_time);
+  r.ReadPositive("ramp_max", &spec.ramp_max);
+  if (spec.ramp_max < 1) r.Fail(r.Get("ramp_max"), "'ramp_max' must be at least 1");
+  r.RejectUnknownKeys();
+  return spec;
 }
 
 RenderSpec ReadRender(const YAML::Node& node, const std::string& file) {
@@ -282,12 +327,19 @@ Scenario LoadScenario(const std::string& path) {
   if (!controllers.IsSequence() || controllers.size() == 0) {
     r.Fail(controllers, "'controllers' must be a list of at least one controller");
   }
-  for (const YAML::Node& node : controllers) scenario.controllers.push_back(ReadController(node, path));
+  std::set<std::string> names;
+  for (const YAML::Node& node : controllers) {
+    scenario.controllers.push_back(ReadController(node, path));
+    if (!names.insert(scenario.controllers.back().name).second) {
+      r.Fail(node, "two controllers are named '" + scenario.controllers.back().name + "'");
+    }
+  }
   if (r.Has("pushes")) {
     YAML::Node pushes = r.Get("pushes");
     if (!pushes.IsSequence()) r.Fail(pushes, "'pushes' must be a list");
     for (const YAML::Node& node : pushes) scenario.pushes.push_back(ReadPush(node, path));
   }
+  if (r.Has("switching")) scenario.switching = ReadSwitching(r.Get("switching"), path);
   if (r.Has("expect")) scenario.expect = ReadExpectations(r.Get("expect"), path);
   if (r.Has("render")) scenario.render = ReadRender(r.Get("render"), path);
   r.ReadPositive("fall_height_fraction", &scenario.fall_height_fraction);

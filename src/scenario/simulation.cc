@@ -18,6 +18,8 @@
 #include "model/pose_ik.h"
 #include "model/robot.h"
 #include "model/tangent.h"
+#include "scenario/controller_sequence.h"
+#include "scenario/measurements.h"
 
 namespace hbal {
 namespace {
@@ -38,91 +40,23 @@ std::unique_ptr<QpSolver> MakeSolver(const std::string& name) {
   throw Error("unknown solver '" + name + "'");
 }
 
-// the vertical contact force on each body of `bodies` from the floor (N) and its centre of
-// pressure (world x, y; NaN without force)
-struct FootForces {
-  std::vector<double> fz;
-  std::vector<Eigen::Vector2d> cop;
-};
-FootForces MeasureFootForces(const mjModel* m, const mjData* d, const std::vector<int>& bodies) {
-  FootForces out;
-  out.fz.assign(bodies.size(), 0.0);
-  std::vector<Eigen::Vector2d> moment(bodies.size(), Eigen::Vector2d::Zero());
-  for (int i = 0; i < d->ncon; ++i) {
-    const mjContact& contact = d->contact[i];
-    const int body1 = m->geom_bodyid[contact.geom1], body2 = m->geom_bodyid[contact.geom2];
-    mjtNum local[6];
-    mj_contactForce(m, d, i, local);
-    // the force of geom1 on geom2, rotated from the contact frame to the world
-    double world_z = 0;
-    for (int axis = 0; axis < 3; ++axis) world_z += local[axis] * contact.frame[3 * axis + 2];
-    for (size_t b = 0; b < bodies.size(); ++b) {
-      double fz = 0;
-      if (body2 == bodies[b] && body1 == 0) fz = world_z;
-      if (body1 == bodies[b] && body2 == 0) fz = -world_z;
-      out.fz[b] += fz;
-      moment[b] += fz * Eigen::Vector2d(contact.pos[0], contact.pos[1]);
-    }
-  }
-  for (size_t b = 0; b < bodies.size(); ++b) {
-    out.cop.push_back(out.fz[b] > 1e-9 ? Eigen::Vector2d(moment[b] / out.fz[b])
-                                       : Eigen::Vector2d::Constant(std::nan("")));
-  }
-  return out;
-}
-
-// why the robot fell, or empty: a body other than the feet touches the floor, or the root body
-// is below `minimum_height`
-std::string FallReason(const mjModel* m, const mjData* d, const std::set<int>& feet,
-                       int root_body, double minimum_height) {
-  for (int i = 0; i < d->ncon; ++i) {
-    const int body1 = m->geom_bodyid[d->contact[i].geom1];
-    const int body2 = m->geom_bodyid[d->contact[i].geom2];
-    if (body1 != 0 && body2 != 0) continue;
-    const int body = body1 == 0 ? body2 : body1;
-    if (!feet.count(body)) {
-      return std::string("body '") + mj_id2name(m, mjOBJ_BODY, body) + "' touched the floor";
-    }
-  }
-  if (d->xpos[3 * root_body + 2] < minimum_height) {
-    return std::string("body '") + mj_id2name(m, mjOBJ_BODY, root_body) + "' dropped below " +
-           std::to_string(minimum_height) + " m";
-  }
-  return "";
-}
-
-// sets xfrc_applied for the pushes acting at `time` (at the body's com, or at a point of the body
-// with the moment of the force about the com)
-std::vector<PushArrow> ApplyPushes(const mjModel* m, mjData* d, const std::vector<PushSpec>& pushes,
-                                   const std::vector<int>& push_bodies, double time) {
-  std::vector<PushArrow> arrows;
-  mju_zero(d->xfrc_applied, 6 * m->nbody);
-  for (size_t i = 0; i < pushes.size(); ++i) {
-    const PushSpec& push = pushes[i];
-    if (time < push.start - 1e-12 || time >= push.end - 1e-12) continue;
-    const int b = push_bodies[i];
-    Eigen::Map<const Eigen::Vector3d> com(d->xipos + 3 * b);
-    Eigen::Vector3d point = com;
-    if (push.at_point) {
-      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d->xmat + 9 * b);
-      point = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * b) + rotation * push.point;
-    }
-    const Eigen::Vector3d torque = (point - com).cross(push.force);
-    for (int axis = 0; axis < 3; ++axis) {
-      d->xfrc_applied[6 * b + axis] += push.force[axis];
-      d->xfrc_applied[6 * b + 3 + axis] += torque[axis];
-    }
-    arrows.push_back({point, push.force});
-  }
-  return arrows;
-}
-
-// a keyframe, or a pose generated with `contacts` fixed
+// a keyframe, or a pose generated with the contacts fixed, from a keyframe or from the nominal
+// pose of an earlier controller (`earlier`: their names and poses). a contact body the spec
+// shifts is not fixed: it is placed
 Eigen::VectorXd ResolvePose(const Robot& robot, const PoseRef& pose,
-                            const std::vector<std::string>& contacts) {
+                            const std::vector<std::string>& contacts,
+                            const std::vector<std::pair<std::string, Eigen::VectorXd>>& earlier) {
   if (!pose.generated) return robot.PoseQpos(pose.keyframe);
   PoseSpec spec = pose.spec;
-  spec.fixed = contacts;
+  for (const auto& [name, qpos] : earlier) {
+    if (name == spec.from) spec.from_qpos = qpos;
+  }
+  spec.fixed.clear();
+  for (const std::string& body : contacts) {
+    const bool shifted = std::any_of(spec.body_shift.begin(), spec.body_shift.end(),
+                                     [&](const BodyShift& b) { return b.body == body; });
+    if (!shifted) spec.fixed.push_back(body);
+  }
   return SolvePoseIk(robot, spec).qpos;
 }
 
@@ -135,6 +69,47 @@ ControlStep PassiveStep(const mjModel* m, const mjData* d, const ReducedModel& m
   step.tau = Eigen::VectorXd::Zero(m->nu);
   step.u_applied = model.ReducedInput(step.tau - model.tau0);
   return step;
+}
+
+// the columns of trajectory.csv: reduced quantities for k modes (NaN beyond a controller's own
+// k), the base, the com, each foot's force, centre of pressure and position, the pushes,
+// torques
+std::vector<std::string> TrajectoryColumns(const Robot& robot, int k,
+                                           const std::vector<int>& foot_list) {
+  const mjModel* m = robot.model();
+  std::vector<std::string> columns = {"time", "controller"};
+  for (const char* prefix : {"q", "qred", "qhat", "qdhat", "u", "ua"}) {
+    for (int i = 1; i <= k; ++i) columns.push_back(prefix + std::to_string(i));
+  }
+  for (const char* column : {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
+                             "base_qz", "com_x", "com_y", "com_z"}) {
+    columns.push_back(column);
+  }
+  for (int body : foot_list) {
+    for (const char* prefix : {"fz_", "copx_", "copy_", "x_", "y_", "z_"}) {
+      columns.push_back(prefix + robot.BodyName(body));
+    }
+  }
+  for (const char* column : {"push_x", "push_y", "push_z", "qp_status"}) {
+    columns.push_back(column);
+  }
+  for (int i = 0; i < m->nu; ++i) {
+    columns.push_back(std::string("tau_") + mj_id2name(m, mjOBJ_ACTUATOR, i));
+  }
+  return columns;
+}
+
+// v padded with NaN to k entries
+void AppendPadded(std::vector<double>* row, const Eigen::VectorXd& v, int k) {
+  row->insert(row->end(), v.data(), v.data() + v.size());
+  row->insert(row->end(), k - v.size(), std::nan(""));
+}
+
+// Σ over the hinges of (θ ⊖ θ₀)², the same-contacts switching measure
+double JointErrorSquared(const mjModel* m, const Eigen::VectorXd& qpos0, const mjData* d) {
+  return PoseDifference(m, qpos0, Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq))
+      .tail(m->nv - 6)
+      .squaredNorm();
 }
 
 }  // namespace
@@ -158,15 +133,15 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     throw Error(scenario.robot + ": the robot needs a free joint as its first joint");
   }
   const int root_body = m->jnt_bodyid[0];
-  if (scenario.controllers.size() != 1) {
-    FailAt(scenario, scenario.controllers[1].line,
-           "switching between controllers is not implemented yet; give one controller");
-  }
+  const double dt = m->opt.timestep;
 
   RunResult result;
   std::vector<BalanceController> controllers;
   controllers.reserve(scenario.controllers.size());
+  std::vector<std::pair<std::string, Eigen::VectorXd>> poses;  // earlier nominal poses
+  std::vector<std::vector<int>> contact_sets;
   std::set<int> feet;
+  int k_max = 0;
   for (const ControllerSpec& spec : scenario.controllers) {
     try {
       DeriveOptions options;
@@ -174,15 +149,25 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
       options.order = spec.order;
       options.method = spec.method == "analytic" ? TermsMethod::kAnalytic : TermsMethod::kSampled;
       options.sampling = spec.sampling;
-      result.models.push_back(DeriveReducedModel(
-          robot, ResolvePose(robot, spec.nominal_pose, spec.contacts), options));
+      Eigen::VectorXd nominal = ResolvePose(robot, spec.nominal_pose, spec.contacts, poses);
+      result.models.push_back(DeriveReducedModel(robot, nominal, options));
+      poses.emplace_back(spec.name, nominal);
       controllers.emplace_back(robot, result.models.back(), spec.parameters,
                                MakeSolver(spec.solver));
     } catch (const Error& e) {
       FailAt(scenario, spec.line, "controller '" + spec.name + "': " + e.what());
     }
-    for (int body : robot.BodyIds(spec.contacts)) feet.insert(body);
+    contact_sets.push_back(result.models.back().contact_bodies);
+    for (int body : contact_sets.back()) feet.insert(body);
+    k_max = std::max(k_max, result.models.back().k);
   }
+  std::optional<ControllerSequence> built;
+  try {
+    built.emplace(contact_sets, scenario.switching, dt);
+  } catch (const Error& e) {
+    FailAt(scenario, scenario.controllers.back().line, e.what());
+  }
+  ControllerSequence& sequence = *built;
   std::vector<int> push_bodies;
   for (const PushSpec& push : scenario.pushes) {
     try {
@@ -192,13 +177,34 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     }
   }
   const std::vector<int> foot_list(feet.begin(), feet.end());
+  std::vector<int> tracked = foot_list;  // bodies whose forward motion is reported
+  for (const auto& [body, distance] : scenario.expect.forward_min) {
+    try {
+      const int id = robot.BodyId(body);
+      if (!feet.count(id)) tracked.push_back(id);
+    } catch (const Error& e) {
+      throw Error(scenario.path + ": expect: forward_min: " + e.what());
+    }
+  }
+  for (const std::string& body : scenario.expect.final_support) {
+    int id = -1;
+    try {
+      id = robot.BodyId(body);
+    } catch (const Error& e) {
+      throw Error(scenario.path + ": expect: final_support: " + e.what());
+    }
+    if (!feet.count(id)) {
+      throw Error(scenario.path + ": expect: final_support: '" + body +
+                  "' is no controller's contact body");
+    }
+  }
 
   // the initial state: the pose at rest
   MjDataPtr data = robot.MakeData();
   mjData* d = data.get();
   Eigen::VectorXd initial;
   try {
-    initial = ResolvePose(robot, scenario.initial_pose, scenario.controllers[0].contacts);
+    initial = ResolvePose(robot, scenario.initial_pose, scenario.controllers[0].contacts, {});
   } catch (const Error& e) {
     FailAt(scenario, std::max(1, scenario.initial_pose.line),
            std::string("initial_pose: ") + e.what());
@@ -207,48 +213,30 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   mju_zero(d->qvel, m->nv);
   mj_forward(m, d);
   const double minimum_height = scenario.fall_height_fraction * d->xpos[3 * root_body + 2];
+  std::vector<double> start_x;
+  for (int body : tracked) start_x.push_back(d->xpos[3 * body]);
 
+  int active = 0;
   BalanceController* controller = &controllers[0];
-  const ReducedModel& model = controller->model();
-  const int k = model.k;
   controller->Reset(d);
-  controller->set_qp_log(callbacks.qp_log);
+  for (BalanceController& c : controllers) c.set_qp_log(callbacks.qp_log);
+  const ReducedModel& first_model = controller->model();
   const ControllerSpec& first = scenario.controllers[0];
-  ReducedSimulation reduced(model.A, model.B, controller->lqr(), m->opt.timestep,
+  ReducedSimulation reduced(first_model.A, first_model.B, controller->lqr(), dt,
                             first.parameters.observer_poles[0], first.parameters.observer_poles[1]);
   {
-    Eigen::VectorXd x0(2 * model.k);
-    x0 << model.ReducedCoordinates(m, initial),
-        model.U.transpose() * Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv);
+    Eigen::VectorXd x0(2 * first_model.k);
+    x0 << first_model.ReducedCoordinates(m, initial),
+        first_model.U.transpose() * Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv);
     reduced.Reset(x0);
   }
-  Eigen::VectorXd fidelity_sum = Eigen::VectorXd::Zero(model.k);
+  Eigen::VectorXd fidelity_sum = Eigen::VectorXd::Zero(first_model.k);
   double reduced_norm_max = 0, difference_sum = 0;
   long fidelity_steps = 0;
-  result.solver = scenario.controllers[0].solver;
+  result.solver = first.solver;
 
   Trajectory& trajectory = result.trajectory;
-  trajectory.columns = {"time", "controller"};
-  for (const char* prefix : {"q", "qred", "qhat", "qdhat", "u", "ua"}) {
-    for (int i = 1; i <= k; ++i) trajectory.columns.push_back(prefix + std::to_string(i));
-  }
-  for (const char* column : {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
-                             "base_qz", "com_x", "com_y", "com_z"}) {
-    trajectory.columns.push_back(column);
-  }
-  for (int body : foot_list) {
-    for (const char* prefix : {"fz_", "copx_", "copy_"}) {
-      trajectory.columns.push_back(prefix + robot.BodyName(body));
-    }
-  }
-  for (const char* column : {"push_x", "push_y", "push_z", "qp_status"}) {
-    trajectory.columns.push_back(column);
-  }
-  for (int i = 0; i < m->nu; ++i) {
-    trajectory.columns.push_back(std::string("tau_") + mj_id2name(m, mjOBJ_ACTUATOR, i));
-  }
-
-  const double dt = m->opt.timestep;
+  trajectory.columns = TrajectoryColumns(robot, k_max, foot_list);
   const long steps = std::lround(scenario.duration / dt);
   const int progress_every = std::max(1, static_cast<int>(std::lround(0.1 / dt)));
   trajectory.rows.reserve(steps);
@@ -256,14 +244,20 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   result.timing.qp_us.reserve(steps);
   result.timing.step_us.reserve(steps);
   double wall_us = 0;
+  FootForces forces;
 
   for (long step = 0; step < steps; ++step) {
     const double time = d->time;
+    const ReducedModel& model = controller->model();
+    const ControllerSpec& spec = scenario.controllers[active];
     auto start = std::chrono::steady_clock::now();
     mj_step1(m, d);  // kinematics and velocities at `time`
     const double step1_us = MicrosecondsSince(start);
     // after a fall the controller is switched off and the robot is simulated passively
     const bool controlled = !result.fell;
+    if (controlled) {
+      controller->set_contact_weights(spec.parameters.w_c * sequence.weight_scale());
+    }
     ControlStep control = controlled ? controller->Step(d) : PassiveStep(m, d, model);
     mju_copy(d->ctrl, control.tau.data(), m->nu);
     std::vector<PushArrow> arrows = ApplyPushes(m, d, scenario.pushes, push_bodies, time);
@@ -273,8 +267,8 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     if (controlled) {
       result.timing.control_us.push_back(control.total_us);
       result.timing.qp_us.push_back(control.qp_us);
+      ++result.solves;
     }
-    if (controlled) ++result.solves;
     wall_us += MicrosecondsSince(start);
     // mujoco resets mjData when the accelerations blow up: the run ends there
     if (d->warning[mjWARN_BADQACC].number > 0) {
@@ -291,29 +285,35 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     std::vector<double> row;
     row.reserve(trajectory.columns.size());
     row.push_back(time);
-    row.push_back(0);
-    row.insert(row.end(), control.y.begin(), control.y.end());
-    // the reduced model's q at `time`, then one period on
-    const Eigen::VectorXd q_reduced = reduced.state().head(k);
-    row.insert(row.end(), q_reduced.begin(), q_reduced.end());
-    reduced.Step();
-    if (controlled) {
-      const Eigen::VectorXd difference = control.y - q_reduced;
-      fidelity_sum += difference.cwiseAbs2();
-      difference_sum += difference.squaredNorm();
-      reduced_norm_max = std::max(reduced_norm_max, q_reduced.norm());
-      ++fidelity_steps;
+    row.push_back(active);
+    AppendPadded(&row, control.y, k_max);
+    // the reduced model's q at `time`, then one period on; only until the first switch
+    const bool compared = controlled && active == 0;
+    if (active == 0) {
+      const Eigen::VectorXd q_reduced = reduced.state().head(first_model.k);
+      AppendPadded(&row, q_reduced, k_max);
+      reduced.Step();
+      if (compared) {
+        const Eigen::VectorXd difference = control.y - q_reduced;
+        fidelity_sum += difference.cwiseAbs2();
+        difference_sum += difference.squaredNorm();
+        reduced_norm_max = std::max(reduced_norm_max, q_reduced.norm());
+        ++fidelity_steps;
+      }
+    } else {
+      AppendPadded(&row, Eigen::VectorXd(), k_max);
     }
-    for (int i = 0; i < k; ++i) row.push_back(control.x_hat[i]);
-    for (int i = 0; i < k; ++i) row.push_back(control.x_hat[k + i]);
-    row.insert(row.end(), control.u_star.begin(), control.u_star.end());
-    row.insert(row.end(), control.u_applied.begin(), control.u_applied.end());
+    AppendPadded(&row, control.x_hat.head(model.k), k_max);
+    AppendPadded(&row, control.x_hat.tail(model.k), k_max);
+    AppendPadded(&row, control.u_star, k_max);
+    AppendPadded(&row, control.u_applied, k_max);
     row.insert(row.end(), d->xpos + 3 * root_body, d->xpos + 3 * root_body + 3);
     row.insert(row.end(), d->xquat + 4 * root_body, d->xquat + 4 * root_body + 4);
     row.insert(row.end(), d->subtree_com, d->subtree_com + 3);
-    const FootForces forces = MeasureFootForces(m, d, foot_list);
+    forces = MeasureFootForces(m, d, foot_list);
     for (size_t b = 0; b < foot_list.size(); ++b) {
       row.insert(row.end(), {forces.fz[b], forces.cop[b].x(), forces.cop[b].y()});
+      row.insert(row.end(), d->xpos + 3 * foot_list[b], d->xpos + 3 * foot_list[b] + 3);
     }
     Eigen::Vector3d push_total = Eigen::Vector3d::Zero();
     for (const PushArrow& arrow : arrows) push_total += arrow.force;
@@ -346,11 +346,25 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     }
     result.simulated = d->time;
     if (diverged) break;
+    // the switching rules judge the state at `time`; the next controller starts at the next
+    // step from the measured state (its observer at Ûᵀ(θ ⊖ θ₀), Ûᵀθ̇)
+    if (!result.fell) {
+      auto fz = [&](int body) {
+        auto it = std::find(foot_list.begin(), foot_list.end(), body);
+        return forces.fz[it - foot_list.begin()];
+      };
+      if (sequence.Update(time, fz, JointErrorSquared(m, model.qpos0, d))) {
+        active = sequence.current();
+        controller = &controllers[active];
+        controller->Reset(d);
+      }
+    }
     if (callbacks.on_progress && (step + 1) % progress_every == 0) {
       callbacks.on_progress(d->time, scenario.duration);
     }
   }
-  result.failed_solves = controller->failed_solves();
+  result.switches = sequence.switches();
+  for (const BalanceController& c : controllers) result.failed_solves += c.failed_solves();
   // undefined when the reduced model never moves (a push it does not see, from rest)
   if (fidelity_steps > 0 && reduced_norm_max > 1e-9) {
     const Eigen::VectorXd rms = (fidelity_sum / fidelity_steps).cwiseSqrt();
@@ -372,6 +386,13 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     const Eigen::VectorXd error =
         PoseDifference(m, last.qpos0, Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq));
     result.final_joint_error = error.tail(m->nv - 6).cwiseAbs().maxCoeff();
+    for (size_t i = 0; i < tracked.size(); ++i) {
+      result.forward_motion.emplace_back(robot.BodyName(tracked[i]),
+                                         d->xpos[3 * tracked[i]] - start_x[i]);
+    }
+    for (size_t b = 0; b < foot_list.size() && b < forces.fz.size(); ++b) {
+      result.final_fz.emplace_back(robot.BodyName(foot_list[b]), forces.fz[b]);
+    }
   }
   result.timing.wall_seconds = wall_us * 1e-6;
   return result;

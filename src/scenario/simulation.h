@@ -12,6 +12,8 @@
 
 #include "control/torque_optimization.h"
 #include "reduction/reduced_model.h"
+#include "scenario/controller_sequence.h"
+#include "scenario/measurements.h"
 #include "scenario/scenario.h"
 
 namespace hbal {
@@ -41,21 +43,20 @@ struct RunResult {
   double tilted_time = 0;  // s with a contact sole tilted over the threshold
   double final_com_error = 0;    // m, |com − com of the last controller's nominal pose|
   double final_joint_error = 0;  // rad, max over hinges of |θ ⊖ θ_ref| at the end
-  // the reduced model under the same controller from the same start (first controller): per
-  // mode, the rms over the controlled run of q_full − q_reduced, over max_t |q_reduced(t)|
+  // the reduced model under the same controller from the same start (first controller, until
+  // the first switch): per mode, the rms over that run of q_full − q_reduced, over
+  // max_t |q_reduced(t)|
   Eigen::VectorXd fidelity;
   double fidelity_overall = -1;  // rms of |q_full − q_reduced| over max |q_reduced|; −1: none
   int solves = 0, failed_solves = 0;
   std::string solver;  // the torque optimisation backend
   std::vector<ReducedModel> models;  // one per controller
+  std::vector<SwitchEvent> switches;  // in order
+  // per foot (every controller's contact bodies) and per body named in expect.forward_min
+  std::vector<std::pair<std::string, double>> forward_motion;  // m, +x from start to end
+  std::vector<std::pair<std::string, double>> final_fz;        // N, feet only, at the end
   Trajectory trajectory;
   RunTiming timing;
-};
-
-// a push as the renderer draws it: the world point it acts on and the force, N
-struct PushArrow {
-  Eigen::Vector3d point;
-  Eigen::Vector3d force;
 };
 
 struct RunCallbacks {

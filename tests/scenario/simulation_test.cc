@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "model/error.h"
+#include "model/robot.h"
 #include "scenario/report.h"
 #include "scenario/scenario.h"
 #include "test_paths.h"
@@ -84,10 +85,39 @@ TEST(SimulationTest, AHardPushIsAFallAndTheRunGoesOnPassively) {
   EXPECT_TRUE(e[0].passed);  // it was expected to fall
 }
 
-TEST(SimulationTest, SeveralControllersAreRefusedForNow) {
-  Scenario s = MakeScenario("two", std::string("duration: 0.1\n") + kController +
-                                       "  - {nominal_pose: upright, order: 5}\n");
-  EXPECT_THROW(RunScenario(s), Error);
+TEST(SimulationTest, ControllersSwitchInOrderAndTheNextStartsFromTheMeasuredState) {
+  Scenario s = MakeScenario("two", R"(duration: 0.05
+initial_pose: upright
+controllers:
+  - {name: first, nominal_pose: upright, order: 2}
+  - {name: second, nominal_pose: {from: first, com_shift: [0, 0.02, 0]}, order: 2}
+)");
+  RunResult r = RunScenario(s);
+  // the robot starts at the first pose: its joint error (0) is under 0.05 at the first step
+  ASSERT_EQ(r.switches.size(), 1u);
+  EXPECT_EQ(r.switches[0].time, 0.0);
+  EXPECT_EQ(r.switches[0].kind, SwitchKind::kPose);
+  const Trajectory& t = r.trajectory;
+  EXPECT_EQ(t.rows[0][t.Column("controller")], 0);
+  EXPECT_EQ(t.rows[1][t.Column("controller")], 1);
+  // the second observer starts at the measured q of its own model: x̂ = y at its first step
+  // up to round-off (the correction of a zero innovation)
+  for (int i = 1; i <= 2; ++i) {
+    const std::string n = std::to_string(i);
+    EXPECT_NEAR(t.rows[1][t.Column("qhat" + n)], t.rows[1][t.Column("q" + n)], 1e-12);
+  }
+  // the second pose starts from the first one: its com is 2 cm to the left (ik meets 1e-8)
+  ASSERT_EQ(r.models.size(), 2u);
+  auto com = [](const Robot& robot, const Eigen::VectorXd& qpos) {
+    mjData* d = robot.data();
+    Eigen::Map<Eigen::VectorXd>(d->qpos, robot.model()->nq) = qpos;
+    mj_kinematics(robot.model(), d);
+    mj_comPos(robot.model(), d);
+    return Eigen::Vector3d(d->subtree_com[0], d->subtree_com[1], d->subtree_com[2]);
+  };
+  Robot robot = Robot::Load(testing::HumanoidPath());
+  const Eigen::Vector3d shift = com(robot, r.models[1].qpos0) - com(robot, r.models[0].qpos0);
+  EXPECT_LE((shift - Eigen::Vector3d(0, 0.02, 0)).norm(), 1e-6);
 }
 
 }  // namespace

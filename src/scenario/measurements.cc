@@ -1,0 +1,78 @@
+#include "scenario/measurements.h"
+
+#include <cmath>
+
+#include <Eigen/Geometry>
+
+namespace hbal {
+
+FootForces MeasureFootForces(const mjModel* m, const mjData* d, const std::vector<int>& bodies) {
+  FootForces out;
+  out.fz.assign(bodies.size(), 0.0);
+  std::vector<Eigen::Vector2d> moment(bodies.size(), Eigen::Vector2d::Zero());
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& contact = d->contact[i];
+    const int body1 = m->geom_bodyid[contact.geom1], body2 = m->geom_bodyid[contact.geom2];
+    mjtNum local[6];
+    mj_contactForce(m, d, i, local);
+    // the force of geom1 on geom2, rotated from the contact frame to the world
+    double world_z = 0;
+    for (int axis = 0; axis < 3; ++axis) world_z += local[axis] * contact.frame[3 * axis + 2];
+    for (size_t b = 0; b < bodies.size(); ++b) {
+      double fz = 0;
+      if (body2 == bodies[b] && body1 == 0) fz = world_z;
+      if (body1 == bodies[b] && body2 == 0) fz = -world_z;
+      out.fz[b] += fz;
+      moment[b] += fz * Eigen::Vector2d(contact.pos[0], contact.pos[1]);
+    }
+  }
+  for (size_t b = 0; b < bodies.size(); ++b) {
+    out.cop.push_back(out.fz[b] > 1e-9 ? Eigen::Vector2d(moment[b] / out.fz[b])
+                                       : Eigen::Vector2d::Constant(std::nan("")));
+  }
+  return out;
+}
+
+std::string FallReason(const mjModel* m, const mjData* d, const std::set<int>& feet,
+                       int root_body, double minimum_height) {
+  for (int i = 0; i < d->ncon; ++i) {
+    const int body1 = m->geom_bodyid[d->contact[i].geom1];
+    const int body2 = m->geom_bodyid[d->contact[i].geom2];
+    if (body1 != 0 && body2 != 0) continue;
+    const int body = body1 == 0 ? body2 : body1;
+    if (!feet.count(body)) {
+      return std::string("body '") + mj_id2name(m, mjOBJ_BODY, body) + "' touched the floor";
+    }
+  }
+  if (d->xpos[3 * root_body + 2] < minimum_height) {
+    return std::string("body '") + mj_id2name(m, mjOBJ_BODY, root_body) + "' dropped below " +
+           std::to_string(minimum_height) + " m";
+  }
+  return "";
+}
+
+std::vector<PushArrow> ApplyPushes(const mjModel* m, mjData* d, const std::vector<PushSpec>& pushes,
+                                   const std::vector<int>& push_bodies, double time) {
+  std::vector<PushArrow> arrows;
+  mju_zero(d->xfrc_applied, 6 * m->nbody);
+  for (size_t i = 0; i < pushes.size(); ++i) {
+    const PushSpec& push = pushes[i];
+    if (time < push.start - 1e-12 || time >= push.end - 1e-12) continue;
+    const int b = push_bodies[i];
+    Eigen::Map<const Eigen::Vector3d> com(d->xipos + 3 * b);
+    Eigen::Vector3d point = com;
+    if (push.at_point) {
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d->xmat + 9 * b);
+      point = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * b) + rotation * push.point;
+    }
+    const Eigen::Vector3d torque = (point - com).cross(push.force);
+    for (int axis = 0; axis < 3; ++axis) {
+      d->xfrc_applied[6 * b + axis] += push.force[axis];
+      d->xfrc_applied[6 * b + 3 + axis] += torque[axis];
+    }
+    arrows.push_back({point, push.force});
+  }
+  return arrows;
+}
+
+}  // namespace hbal

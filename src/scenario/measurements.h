@@ -1,0 +1,43 @@
+// what the run loop measures in mujoco and applies to it: contact forces on the feet, whether
+// the robot has fallen, and the pushes.
+#ifndef HBAL_SCENARIO_MEASUREMENTS_H_
+#define HBAL_SCENARIO_MEASUREMENTS_H_
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <mujoco/mujoco.h>
+
+#include "scenario/scenario.h"
+
+namespace hbal {
+
+// a push as the renderer draws it: the world point it acts on and the force, N
+struct PushArrow {
+  Eigen::Vector3d point;
+  Eigen::Vector3d force;
+};
+
+// the vertical contact force on each body of `bodies` from the floor (N) and its centre of
+// pressure (world x, y; NaN without force)
+struct FootForces {
+  std::vector<double> fz;
+  std::vector<Eigen::Vector2d> cop;
+};
+FootForces MeasureFootForces(const mjModel* m, const mjData* d, const std::vector<int>& bodies);
+
+// why the robot fell, or empty: a body other than the feet touches the floor, or the root body
+// is below `minimum_height`
+std::string FallReason(const mjModel* m, const mjData* d, const std::set<int>& feet,
+                       int root_body, double minimum_height);
+
+// sets xfrc_applied for the pushes acting at `time` (at the body's com, or at a point of the body
+// with the moment of the force about the com)
+std::vector<PushArrow> ApplyPushes(const mjModel* m, mjData* d, const std::vector<PushSpec>& pushes,
+                                   const std::vector<int>& push_bodies, double time);
+
+}  // namespace hbal
+
+#endif  // HBAL_SCENARIO_MEASUREMENTS_H_
