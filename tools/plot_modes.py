@@ -15,6 +15,30 @@ def draw(ax, segments, color, width):
         ax.plot([a[0], b[0]], [a[1], b[1]], [a[2], b[2]], color=color, linewidth=width)
 
 
+def draw_mode(ax, skeleton, panel):
+    """the skeleton in black, the mode's joint-axis lines red, the base's linear part green."""
+    draw(ax, skeleton, "black", 2)
+    draw(ax, panel.get("red", []), "red", 2.5)
+    draw(ax, panel.get("green", []), "green", 2.5)
+
+
+def robot_view(ax, x=0.0, y=0.0, half=0.35, top=1.6, zoom=1.4, bottom=0.0):
+    """a view from the front left, equal scales, no axes; (x, y) the centre of the floor square."""
+    ax.view_init(elev=15, azim=-55)
+    ax.set_xlim(x - half, x + half)
+    ax.set_ylim(y - half, y + half)
+    ax.set_zlim(bottom, top)
+    ax.set_box_aspect((2 * half, 2 * half, top - bottom), zoom=zoom)
+    ax.set_axis_off()
+
+
+def save(fig, png):
+    """writes to a temporary name and renames it: no half-written png."""
+    tmp = png + ".tmp.png"
+    fig.savefig(tmp, dpi=100)
+    os.replace(tmp, png)
+
+
 def main(geometry, png):
     figure = json.load(open(geometry))
     panels = figure["panels"]
@@ -23,24 +47,19 @@ def main(geometry, png):
     fig = plt.figure(figsize=(2.8 * columns, 4.4 * rows))
     for i, panel in enumerate(panels):
         ax = fig.add_subplot(rows, columns, i + 1, projection="3d")
-        draw(ax, figure["skeleton"], "black", 2)
-        draw(ax, panel.get("red", []), "red", 2.5)
-        draw(ax, panel.get("green", []), "green", 2.5)
+        draw_mode(ax, figure["skeleton"], panel)
         ax.set_title(panel["title"], fontsize=9)
-        # a view from the front left, equal scales, no axes
-        ax.view_init(elev=15, azim=-55)
-        ax.set_xlim(-0.35, 0.35)
-        ax.set_ylim(-0.35, 0.35)
-        ax.set_zlim(0.0, 1.6)
-        ax.set_box_aspect((0.7, 0.7, 1.6), zoom=1.4)
-        ax.set_axis_off()
+        robot_view(ax)
     fig.subplots_adjust(left=0, right=1, bottom=0, top=0.95, wspace=0, hspace=0.05)
-    tmp = png + ".tmp.png"
-    fig.savefig(tmp, dpi=100)
-    os.replace(tmp, png)
+    save(fig, png)
+
+
+def run(main):
+    """the command line of the figure scripts: GEOMETRY.json OUT.png."""
+    if len(sys.argv) != 3:
+        sys.exit("usage: %s GEOMETRY.json OUT.png" % os.path.basename(sys.argv[0]))
+    main(sys.argv[1], sys.argv[2])
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit("usage: plot_modes.py GEOMETRY.json OUT.png")
-    main(sys.argv[1], sys.argv[2])
+    run(main)
