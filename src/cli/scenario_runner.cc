@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/models_figure.h"
 #include "model/error.h"
 #include "model/robot.h"
 #include "render/scenario_recorder.h"
@@ -51,6 +52,20 @@ void Plot(const std::string& out) {
                               out + "' > '" + out + "/plot.log' 2>&1";
   if (std::system(command.c_str()) != 0) {
     std::fprintf(stderr, "hbal: warning: plots failed, see %s/plot.log\n", out.c_str());
+  }
+}
+
+// models.png for a run of several controllers, titled "P1: NAME" ...; a warning on failure
+void PlotModels(const Scenario& scenario, const RunResult& result, const std::string& out) {
+  std::vector<std::string> titles;
+  for (size_t i = 0; i < result.models.size() && i < scenario.controllers.size(); ++i) {
+    titles.push_back("P" + std::to_string(i + 1) + ": " + scenario.controllers[i].name);
+  }
+  try {
+    RenderModelsFigure(Robot::Load(scenario.robot), result.models, titles, out + "/models.png",
+                       out + "/plot.log");
+  } catch (const Error& e) {
+    std::fprintf(stderr, "hbal: warning: models.png failed: %s\n", e.what());
   }
 }
 
@@ -98,6 +113,10 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   WriteTrajectoryCsv(outcome.result.trajectory, outcome.out + "/trajectory.csv");
   WriteSummary(scenario, outcome.result, outcome.expectations, outcome.out + "/summary.json");
   if (request.plots) Plot(outcome.out);
+  // a picture: with the plots, or with hbal check --render
+  if ((request.plots || request.render) && outcome.result.models.size() > 1) {
+    PlotModels(scenario, outcome.result, outcome.out);
+  }
   return outcome;
 }
 
