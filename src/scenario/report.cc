@@ -1,6 +1,7 @@
 #include "scenario/report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,9 @@ namespace {
 ExpectationResult AtMost(const std::string& name, double value, double limit) {
   return {name, value, limit, value <= limit};
 }
+
+// a simulated time without the round-off of summing 1 ms steps
+double Seconds(double t) { return std::round(t * 1e9) / 1e9; }
 
 nlohmann::json ModelSummary(const ReducedModel& model) {
   nlohmann::json json;
@@ -141,10 +145,25 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   }
   json["switches"] = nlohmann::json::array();
   for (const SwitchEvent& event : result.switches) {
-    json["switches"].push_back({{"time", event.time},
+    json["switches"].push_back({{"time", Seconds(event.time)},
                                 {"from", scenario.controllers[event.from].name},
                                 {"to", scenario.controllers[event.to].name},
                                 {"kind", SwitchKindName(event.kind)}});
+  }
+  // each controller's time in charge: from its first step to the switch away (or the end)
+  json["phases"] = nlohmann::json::array();
+  for (size_t i = 0; i < result.models.size(); ++i) {
+    nlohmann::json phase = {{"controller", scenario.controllers[i].name},
+                            {"contacts", result.models[i].contacts},
+                            {"start", nullptr},
+                            {"end", nullptr}};
+    if (i == 0) phase["start"] = 0.0;
+    for (const SwitchEvent& event : result.switches) {
+      if (event.to == static_cast<int>(i)) phase["start"] = Seconds(event.time + result.timestep);
+      if (event.from == static_cast<int>(i)) phase["end"] = Seconds(event.time + result.timestep);
+    }
+    if (!phase["start"].is_null() && phase["end"].is_null()) phase["end"] = Seconds(result.simulated);
+    json["phases"].push_back(phase);
   }
   json["forward_motion"] = nlohmann::json::object();
   for (const auto& [body, moved] : result.forward_motion) json["forward_motion"][body] = moved;

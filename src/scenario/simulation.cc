@@ -136,6 +136,7 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   const double dt = m->opt.timestep;
 
   RunResult result;
+  result.timestep = dt;
   std::vector<BalanceController> controllers;
   controllers.reserve(scenario.controllers.size());
   std::vector<std::pair<std::string, Eigen::VectorXd>> poses;  // earlier nominal poses

@@ -34,6 +34,7 @@ struct RunTiming {
 
 struct RunResult {
   double simulated = 0;  // s, may end early after a fall
+  double timestep = 0;   // s, of the simulation and the controllers
   bool fell = false;
   double fall_time = -1;
   std::string fall_reason;

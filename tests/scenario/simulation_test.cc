@@ -1,11 +1,13 @@
 #include "scenario/simulation.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "model/error.h"
 #include "model/robot.h"
@@ -106,6 +108,16 @@ controllers:
     const std::string n = std::to_string(i);
     EXPECT_NEAR(t.rows[1][t.Column("qhat" + n)], t.rows[1][t.Column("q" + n)], 1e-12);
   }
+  // summary.json: the second controller runs from the step after the switch to the end
+  const std::string summary = ::testing::TempDir() + "/hbal_two_summary.json";
+  WriteSummary(s, r, EvaluateExpectations(s, r), summary);
+  nlohmann::json json = nlohmann::json::parse(std::ifstream(summary));
+  std::remove(summary.c_str());
+  ASSERT_EQ(json["phases"].size(), 2u);
+  EXPECT_EQ(json["phases"][0]["end"], 0.001);
+  EXPECT_EQ(json["phases"][1]["start"], 0.001);
+  EXPECT_EQ(json["phases"][1]["end"], 0.05);
+  EXPECT_EQ(json["switches"][0]["kind"], "pose");
   // the second pose starts from the first one: its com is 2 cm to the left (ik meets 1e-8)
   ASSERT_EQ(r.models.size(), 2u);
   auto com = [](const Robot& robot, const Eigen::VectorXd& qpos) {
