@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # installs dependencies, builds, and runs the main job: the paper's shoulder push on the k = 5
 # controller, with snapshots, filmstrip, video and plots in renders/push_shoulder_k5/, and the
-# modes of the upright model like the paper's fig. 2 in renders/modes.png.
+# modes of the upright model like the paper's fig. 2 in renders/modes.png; then the stepping
+# scenario of eight models in renders/stepping/ (models.png is the paper's fig. 10).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install-deps.sh
@@ -12,3 +13,4 @@ build/hbal derive mjcf/humanoid.xml --pose upright --contacts left_foot,right_fo
   -o renders/upright_k8.json
 build/hbal modes renders/upright_k8.json --render renders/modes.png
 build/hbal run scenarios/push_shoulder_k5.yaml
+build/hbal run scenarios/stepping.yaml
