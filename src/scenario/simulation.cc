@@ -20,6 +20,7 @@
 #include "model/tangent.h"
 #include "scenario/controller_sequence.h"
 #include "scenario/measurements.h"
+#include "scenario/poses.h"
 
 namespace hbal {
 namespace {
@@ -40,26 +41,6 @@ std::unique_ptr<QpSolver> MakeSolver(const std::string& name) {
   throw Error("unknown solver '" + name + "'");
 }
 
-// a keyframe, or a pose generated with the contacts fixed, from a keyframe or from the nominal
-// pose of an earlier controller (`earlier`: their names and poses). a contact body the spec
-// shifts is not fixed: it is placed
-Eigen::VectorXd ResolvePose(const Robot& robot, const PoseRef& pose,
-                            const std::vector<std::string>& contacts,
-                            const std::vector<std::pair<std::string, Eigen::VectorXd>>& earlier) {
-  if (!pose.generated) return robot.PoseQpos(pose.keyframe);
-  PoseSpec spec = pose.spec;
-  for (const auto& [name, qpos] : earlier) {
-    if (name == spec.from) spec.from_qpos = qpos;
-  }
-  spec.fixed.clear();
-  for (const std::string& body : contacts) {
-    const bool shifted = std::any_of(spec.body_shift.begin(), spec.body_shift.end(),
-                                     [&](const BodyShift& b) { return b.body == body; });
-    if (!shifted) spec.fixed.push_back(body);
-  }
-  return SolvePoseIk(robot, spec).qpos;
-}
-
 // the record of a step without control: zero torques
 ControlStep PassiveStep(const mjModel* m, const mjData* d, const ReducedModel& model) {
   ControlStep step;
@@ -71,40 +52,6 @@ ControlStep PassiveStep(const mjModel* m, const mjData* d, const ReducedModel& m
   return step;
 }
 
-// the columns of trajectory.csv: reduced quantities for k modes (NaN beyond a controller's own
-// k), the base, the com, each foot's force, centre of pressure and position, the pushes,
-// torques
-std::vector<std::string> TrajectoryColumns(const Robot& robot, int k,
-                                           const std::vector<int>& foot_list) {
-  const mjModel* m = robot.model();
-  std::vector<std::string> columns = {"time", "controller"};
-  for (const char* prefix : {"q", "qred", "qhat", "qdhat", "u", "ua"}) {
-    for (int i = 1; i <= k; ++i) columns.push_back(prefix + std::to_string(i));
-  }
-  for (const char* column : {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
-                             "base_qz", "com_x", "com_y", "com_z"}) {
-    columns.push_back(column);
-  }
-  for (int body : foot_list) {
-    for (const char* prefix : {"fz_", "copx_", "copy_", "x_", "y_", "z_"}) {
-      columns.push_back(prefix + robot.BodyName(body));
-    }
-  }
-  for (const char* column : {"push_x", "push_y", "push_z", "qp_status"}) {
-    columns.push_back(column);
-  }
-  for (int i = 0; i < m->nu; ++i) {
-    columns.push_back(std::string("tau_") + mj_id2name(m, mjOBJ_ACTUATOR, i));
-  }
-  return columns;
-}
-
-// v padded with NaN to k entries
-void AppendPadded(std::vector<double>* row, const Eigen::VectorXd& v, int k) {
-  row->insert(row->end(), v.data(), v.data() + v.size());
-  row->insert(row->end(), k - v.size(), std::nan(""));
-}
-
 // Σ over the hinges of (θ ⊖ θ₀)², the same-contacts switching measure
 double JointErrorSquared(const mjModel* m, const Eigen::VectorXd& qpos0, const mjData* d) {
   return PoseDifference(m, qpos0, Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq))
@@ -113,11 +60,6 @@ double JointErrorSquared(const mjModel* m, const Eigen::VectorXd& qpos0, const m
 }
 
 }  // namespace
-
-int Trajectory::Column(const std::string& name) const {
-  auto it = std::find(columns.begin(), columns.end(), name);
-  return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
-}
 
 RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   InstallMujocoErrorHandler();

@@ -15,15 +15,9 @@
 #include "scenario/controller_sequence.h"
 #include "scenario/measurements.h"
 #include "scenario/scenario.h"
+#include "scenario/trajectory.h"
 
 namespace hbal {
-
-// a table: one row per simulation step
-struct Trajectory {
-  std::vector<std::string> columns;
-  std::vector<std::vector<double>> rows;
-  int Column(const std::string& name) const;  // -1 if absent
-};
 
 struct RunTiming {
   std::vector<double> control_us;  // whole controller step

@@ -1,0 +1,45 @@
+#include "scenario/trajectory.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hbal {
+
+int Trajectory::Column(const std::string& name) const {
+  auto it = std::find(columns.begin(), columns.end(), name);
+  return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+}
+
+// reduced quantities for k modes (NaN beyond a controller's own k), the base, the com, each
+// foot's force, centre of pressure and position, the pushes, torques
+std::vector<std::string> TrajectoryColumns(const Robot& robot, int k,
+                                           const std::vector<int>& foot_list) {
+  const mjModel* m = robot.model();
+  std::vector<std::string> columns = {"time", "controller"};
+  for (const char* prefix : {"q", "qred", "qhat", "qdhat", "u", "ua"}) {
+    for (int i = 1; i <= k; ++i) columns.push_back(prefix + std::to_string(i));
+  }
+  for (const char* column : {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
+                             "base_qz", "com_x", "com_y", "com_z"}) {
+    columns.push_back(column);
+  }
+  for (int body : foot_list) {
+    for (const char* prefix : {"fz_", "copx_", "copy_", "x_", "y_", "z_"}) {
+      columns.push_back(prefix + robot.BodyName(body));
+    }
+  }
+  for (const char* column : {"push_x", "push_y", "push_z", "qp_status"}) {
+    columns.push_back(column);
+  }
+  for (int i = 0; i < m->nu; ++i) {
+    columns.push_back(std::string("tau_") + mj_id2name(m, mjOBJ_ACTUATOR, i));
+  }
+  return columns;
+}
+
+void AppendPadded(std::vector<double>* row, const Eigen::VectorXd& v, int k) {
+  row->insert(row->end(), v.data(), v.data() + v.size());
+  row->insert(row->end(), k - v.size(), std::nan(""));
+}
+
+}  // namespace hbal
