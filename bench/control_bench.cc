@@ -1,0 +1,65 @@
+// benchmarks of the controller: one tick and the torque qp alone, per backend, on the states and
+// problems of the first 0.3 s of the shoulder push; every problem is visited equally often.
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "shoulder_push.h"
+
+namespace hbal {
+namespace {
+
+// passes over the 300 recorded steps per repetition
+int Passes(const std::string& solver) { return solver == "ipopt" ? 1 : 10; }
+
+// BalanceController::Step (observer, lqr, constrained dynamics, the qp) on the recorded states
+// in order, warm-starting from the previous tick
+void BM_ControllerTick(benchmark::State& state, const std::string& solver) {
+  const RecordedPush& push = ShoulderPush();
+  BenchController bench = MakeBenchController(solver);
+  MjDataPtr data = bench.robot.MakeData();
+  mjData* d = data.get();
+  const mjModel* m = bench.robot.model();
+  const int steps = static_cast<int>(push.qpos.size());
+  mju_copy(d->qpos, push.qpos[0].data(), m->nq);
+  bench.controller->Reset(d);
+  int i = 0;
+  for (auto _ : state) {
+    mju_copy(d->qpos, push.qpos[i].data(), m->nq);
+    mju_copy(d->qvel, push.qvel[i].data(), m->nv);
+    ControlStep step = bench.controller->Step(d);
+    benchmark::DoNotOptimize(step.tau.data());
+    i = (i + 1) % steps;
+  }
+  state.counters["failed_solves"] = bench.controller->failed_solves();
+}
+BENCHMARK_CAPTURE(BM_ControllerTick, active_set, std::string("active_set"))
+    ->Iterations(300 * Passes("active_set"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ControllerTick, ipopt, std::string("ipopt"))
+    ->Iterations(300 * Passes("ipopt"))
+    ->Unit(benchmark::kMicrosecond);
+
+// the backend alone on the recorded qps in sequence, warm-started, per qp
+void BM_TorqueQp(benchmark::State& state, const std::string& solver) {
+  const std::vector<LoggedQp>& qps = ShoulderPush().qps;
+  std::unique_ptr<QpSolver> backend = MakeBenchSolver(solver);
+  size_t i = 0;
+  int failed = 0;
+  for (auto _ : state) {
+    QpSolution solution = backend->Solve(qps[i].qp);
+    failed += solution.status != QpStatus::kSolved;
+    benchmark::DoNotOptimize(solution.x.data());
+    i = (i + 1) % qps.size();
+  }
+  state.counters["failed_solves"] = failed;
+}
+BENCHMARK_CAPTURE(BM_TorqueQp, active_set, std::string("active_set"))
+    ->Iterations(300 * Passes("active_set"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TorqueQp, ipopt, std::string("ipopt"))
+    ->Iterations(300 * Passes("ipopt"))
+    ->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+}  // namespace hbal

@@ -1,0 +1,82 @@
+// benchmarks of the simulation: one mj_step of the robot, and the closed-loop real-time factor
+// of the shoulder push (3 s) with and without rendering.
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "model/robot.h"
+#include "render/scenario_recorder.h"
+#include "scenario/simulation.h"
+#include "shoulder_push.h"
+
+namespace hbal {
+namespace {
+
+// the robot standing at upright under its holding torques τ₀ (from rest every 300 steps)
+void BM_MjStep(benchmark::State& state) {
+  BenchController bench = MakeBenchController("active_set");
+  MjDataPtr data = bench.robot.MakeData();
+  mjData* d = data.get();
+  const mjModel* m = bench.robot.model();
+  int i = 0;
+  for (auto _ : state) {
+    if (i++ % 300 == 0) {
+      mj_resetData(m, d);
+      mju_copy(d->qpos, bench.model.qpos0.data(), m->nq);
+      mju_copy(d->ctrl, bench.model.tau0.data(), m->nu);
+    }
+    mj_step(m, d);
+  }
+}
+BENCHMARK(BM_MjStep)->Unit(benchmark::kMicrosecond);
+
+// the whole run as hbal run does it (model derivation included), simulated over wall seconds;
+// with rendering, the snapshots, filmstrip and video of scenarios/push_shoulder_k5.yaml
+void BM_ShoulderPushRealtime(benchmark::State& state, bool render) {
+  InstallMujocoErrorHandler();
+  const Scenario scenario = LoadScenario(SourcePath("scenarios/push_shoulder_k5.yaml"));
+  const std::string folder =
+      (std::filesystem::temp_directory_path() / "hbal_bench_render").string();
+  double simulated = 0, wall = 0;
+  for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
+    std::unique_ptr<Robot> render_robot;
+    std::unique_ptr<ScenarioRecorder> recorder;
+    RunCallbacks callbacks;
+    if (render) {
+      std::filesystem::create_directories(folder);
+      render_robot = std::make_unique<Robot>(Robot::Load(scenario.robot));
+      recorder = std::make_unique<ScenarioRecorder>(render_robot->model(), scenario.render,
+                                                    folder, render_robot->model()->opt.timestep);
+      callbacks.on_step = [&](double time, const mjModel* m, const mjData* d,
+                              const std::vector<PushArrow>& pushes) {
+        recorder->OnStep(time, m, d, pushes);
+      };
+    }
+    RunResult result = RunScenario(scenario, callbacks);
+    if (recorder) recorder->Finish();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    state.SetIterationTime(seconds);
+    simulated += result.simulated;
+    wall += seconds;
+  }
+  if (render) std::filesystem::remove_all(folder);
+  state.counters["realtime_factor"] = simulated / wall;
+}
+BENCHMARK_CAPTURE(BM_ShoulderPushRealtime, no_render, false)
+    ->Iterations(1)
+    ->Repetitions(5)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ShoulderPushRealtime, render, true)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace hbal
