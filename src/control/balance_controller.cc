@@ -74,7 +74,8 @@ ControlStep BalanceController::Step(const mjData* measured) {
       parameters_.kp * PoseDifference(m_, qpos, reference_) - parameters_.kd * qvel;
 
   ConstrainedDynamics dyn =
-      ComputeConstrainedDynamics(m_, scratch_.get(), qpos, qvel, contact_bodies_);
+      ComputeConstrainedDynamics(m_, scratch_.get(), qpos, qvel, contact_bodies_,
+                                 DynamicsTerms::kEquationOfMotion);
   std::vector<Sole> soles;
   for (int body : contact_bodies_) soles.push_back(FindSole(m_, scratch_.get(), body));
   TorqueProblemTerms terms{&dyn, CornerJacobian(m_, scratch_.get(), soles), step.u_star,

@@ -66,13 +66,25 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
                                                    std::to_string(body));
   }
   ConstrainedDynamics dyn;
-  const bool all = terms == DynamicsTerms::kAll;
+  const bool all = terms != DynamicsTerms::kPhiOnly;
   if (all) dyn.Jcdot_qvel = ContactJacobianRate(m, d, qpos, qvel, contact_bodies);
 
   Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = qpos;
   Eigen::Map<Eigen::VectorXd>(d->qvel, nv) = qvel;
-  mj_fwdPosition(m, d);
-  if (all) mj_fwdVelocity(m, d);
+  if (terms == DynamicsTerms::kEquationOfMotion && m->ntendon == 0) {
+    // the stages of mj_fwdPosition and mj_fwdVelocity that M, h, Sᵀ and J_C come from, in their
+    // order, without collision and constraints (the same numbers, see the tests)
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_crb(m, d);
+    mj_transmission(m, d);
+    mj_comVel(m, d);
+    mj_passive(m, d);
+    mj_rne(m, d, 0, d->qfrc_bias);
+  } else {
+    mj_fwdPosition(m, d);
+    if (all) mj_fwdVelocity(m, d);
+  }
 
   // eq. (4): M θ̈ + h = Sᵀ τ + J_Cᵀ f_C
   RowMatrix dense(nv, nv);
@@ -85,6 +97,7 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
   // eq. (5): generalized force = actuator_momentᵀ · actuator force
   dyn.St = Eigen::Map<const RowMatrix>(d->actuator_moment, nu, nv).transpose();
   dyn.Jc = ContactJacobian(m, d, contact_bodies);
+  if (terms == DynamicsTerms::kEquationOfMotion) return dyn;
 
   // eq. (7) with the cholesky factor of M; J_C M⁻¹ J_Cᵀ is factored, never inverted
   Eigen::LLT<Eigen::MatrixXd> m_llt(dyn.M);

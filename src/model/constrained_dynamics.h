@@ -23,8 +23,9 @@ struct ConstrainedDynamics {
   Eigen::VectorXd Acceleration(const Eigen::VectorXd& tau) const { return Phi * St * tau + phi; }
 };
 
-// which terms to compute: Φ needs M, J_C; φ needs h and J̇_C θ̇ too
-enum class DynamicsTerms { kPhiOnly, kAll };
+// which terms to compute: Φ needs M, J_C; φ needs h and J̇_C θ̇ too; the equation of motion is
+// M, h, Sᵀ, J_C and J̇_C θ̇ without Φ, φ (what the torque optimisation needs)
+enum class DynamicsTerms { kPhiOnly, kAll, kEquationOfMotion };
 
 // evaluates eqs. (4)-(7) at (qpos, qvel); each contact body adds 6 world-frame rows at its
 // origin (3 translational, then 3 rotational). uses d as scratch: d's state is overwritten.

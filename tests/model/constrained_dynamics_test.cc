@@ -54,6 +54,26 @@ class ConstrainedDynamicsTest : public ::testing::Test {
   VectorXd upright_;
 };
 
+TEST_F(ConstrainedDynamicsTest, EquationOfMotionAloneGivesTheSameNumbers) {
+  // the controller's terms skip mujoco's collision and constraint stages and Φ: M, h, Sᵀ, J_C
+  // and J̇_C θ̇ must be exactly those of the full evaluation
+  std::mt19937 rng(3);
+  MjDataPtr other = robot_.MakeData();
+  for (const VectorXd& qpos : Poses()) {
+    const VectorXd qvel = RandomVector(38, 0.5, rng);
+    const ConstrainedDynamics full = Dynamics(qpos, qvel, both_feet_);
+    const ConstrainedDynamics eom =
+        ComputeConstrainedDynamics(robot_.model(), other.get(), qpos, qvel, both_feet_,
+                                   DynamicsTerms::kEquationOfMotion);
+    EXPECT_TRUE(eom.M == full.M);
+    EXPECT_TRUE(eom.h == full.h);
+    EXPECT_TRUE(eom.St == full.St);
+    EXPECT_TRUE(eom.Jc == full.Jc);
+    EXPECT_TRUE(eom.Jcdot_qvel == full.Jcdot_qvel);
+    EXPECT_EQ(eom.Phi.size(), 0);
+  }
+}
+
 TEST_F(ConstrainedDynamicsTest, PhiIsSymmetricPsdAndAnnihilatesTheContacts) {
   for (const VectorXd& qpos : Poses()) {
     ConstrainedDynamics dyn = Dynamics(qpos, VectorXd::Zero(38), both_feet_);
