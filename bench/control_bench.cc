@@ -40,24 +40,32 @@ BENCHMARK_CAPTURE(BM_ControllerTick, ipopt, std::string("ipopt"))
     ->Iterations(300 * Passes("ipopt"))
     ->Unit(benchmark::kMicrosecond);
 
-// the backend alone on the recorded qps in sequence, warm-started, per qp
-void BM_TorqueQp(benchmark::State& state, const std::string& solver) {
+// the backend alone on the recorded qps in sequence, warm-started, per qp: what the controller
+// solves (the condensed qp over the corner forces), or the full qp over (θ̈, τ, f) of Formulate
+void BM_TorqueQp(benchmark::State& state, const std::string& solver, bool full) {
   const std::vector<LoggedQp>& qps = ShoulderPush().qps;
   std::unique_ptr<QpSolver> backend = MakeBenchSolver(solver);
   size_t i = 0;
   int failed = 0;
   for (auto _ : state) {
-    QpSolution solution = backend->Solve(qps[i].qp);
+    QpSolution solution = backend->Solve(full ? qps[i].qp : qps[i].solved);
     failed += solution.status != QpStatus::kSolved;
     benchmark::DoNotOptimize(solution.x.data());
     i = (i + 1) % qps.size();
   }
   state.counters["failed_solves"] = failed;
+  state.counters["variables"] = (full ? qps[0].qp : qps[0].solved).variables();
 }
-BENCHMARK_CAPTURE(BM_TorqueQp, active_set, std::string("active_set"))
+BENCHMARK_CAPTURE(BM_TorqueQp, active_set, std::string("active_set"), false)
     ->Iterations(300 * Passes("active_set"))
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_TorqueQp, ipopt, std::string("ipopt"))
+BENCHMARK_CAPTURE(BM_TorqueQp, ipopt, std::string("ipopt"), false)
+    ->Iterations(300 * Passes("ipopt"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TorqueQp, active_set_full, std::string("active_set"), true)
+    ->Iterations(300 * Passes("active_set"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_TorqueQp, ipopt_full, std::string("ipopt"), true)
     ->Iterations(300 * Passes("ipopt"))
     ->Unit(benchmark::kMicrosecond);
 

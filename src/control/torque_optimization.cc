@@ -6,6 +6,47 @@
 #include "model/sole.h"
 
 namespace hbal {
+namespace {
+
+// one W_c per contact body and 4 corners per contact body's sole; throws Error otherwise
+void CheckContactWeights(const TorqueProblemTerms& terms) {
+  const int contacts = static_cast<int>(terms.dynamics->Jc.rows()) / 6;
+  if (terms.w_c.size() != contacts ||
+      terms.corner_jacobian.rows() != 3 * kSoleCorners * contacts) {
+    throw Error("torque optimisation: W_c needs one weight per contact body");
+  }
+}
+
+// eq. (29) at x = (θ̈, τ, f): the objective of Formulate's qp, without forming it
+double FullObjective(const TorqueWeights& w, const Eigen::MatrixXd& input_map,
+                     const Eigen::VectorXd& tau0, const TorqueProblemTerms& terms,
+                     const TorqueSolution& s) {
+  const Eigen::VectorXd u = input_map * s.tau;
+  double value = 0.5 * w.w_a * s.qacc.squaredNorm() - w.w_a * terms.qacc_star.dot(s.qacc) +
+                 0.5 * w.w_u * u.squaredNorm() - w.w_u * u.dot(terms.u_star + input_map * tau0) +
+                 0.5 * w.w_tau * s.tau.squaredNorm();
+  for (int i = 0; i < s.corner_forces.size(); ++i) {
+    value += 0.5 * terms.w_c[i / (3 * kSoleCorners)] * s.corner_forces[i] * s.corner_forces[i];
+  }
+  return value;
+}
+
+}  // namespace
+
+Eigen::MatrixXd FrictionPyramidRows(int corners, double friction, int columns, int first) {
+  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(4 * corners, columns);
+  for (int c = 0; c < corners; ++c) {
+    const int col = first + 3 * c;
+    for (int axis = 0; axis < 2; ++axis) {
+      for (int sign = 0; sign < 2; ++sign) {
+        const int row = 4 * c + 2 * axis + sign;
+        rows(row, col + axis) = sign == 0 ? -1.0 : 1.0;
+        rows(row, col + 2) = friction;
+      }
+    }
+  }
+  return rows;
+}
 
 TorqueOptimizer::TorqueOptimizer(Eigen::MatrixXd input_map, Eigen::VectorXd tau0,
                                  TorqueWeights weights, std::unique_ptr<QpSolver> solver)
@@ -22,10 +63,7 @@ QuadraticProgram TorqueOptimizer::Formulate(const TorqueProblemTerms& terms) con
   const int nu = static_cast<int>(tau0_.size());
   const int nf = static_cast<int>(terms.corner_jacobian.rows());
   const int corners = nf / 3;
-  const int contacts = static_cast<int>(dyn.Jc.rows()) / 6;
-  if (terms.w_c.size() != contacts || corners != kSoleCorners * contacts) {
-    throw Error("torque optimisation: W_c needs one weight per contact body");
-  }
+  CheckContactWeights(terms);
   const int nx = n + nu + nf;
   const int tau_at = n, f_at = n + nu;
   const double inf = std::numeric_limits<double>::infinity();
@@ -56,19 +94,8 @@ QuadraticProgram TorqueOptimizer::Formulate(const TorqueProblemTerms& terms) con
   qp.b_eq << -dyn.h, -dyn.Jcdot_qvel;
 
   // friction pyramid: μf_z ∓ f_x ≥ 0, μf_z ∓ f_y ≥ 0
-  qp.A_in = Eigen::MatrixXd::Zero(4 * corners, nx);
+  qp.A_in = FrictionPyramidRows(corners, weights_.friction, nx, f_at);
   qp.b_in = Eigen::VectorXd::Zero(4 * corners);
-  const double mu = weights_.friction;
-  for (int c = 0; c < corners; ++c) {
-    int col = f_at + 3 * c;
-    for (int axis = 0; axis < 2; ++axis) {
-      for (int sign = 0; sign < 2; ++sign) {
-        int row = 4 * c + 2 * axis + sign;
-        qp.A_in(row, col + axis) = sign == 0 ? -1.0 : 1.0;
-        qp.A_in(row, col + 2) = mu;
-      }
-    }
-  }
   qp.lower = Eigen::VectorXd::Constant(nx, -inf);
   qp.upper = Eigen::VectorXd::Constant(nx, inf);
   qp.lower.segment(tau_at, nu).setConstant(-weights_.torque_limit);
@@ -78,18 +105,38 @@ QuadraticProgram TorqueOptimizer::Formulate(const TorqueProblemTerms& terms) con
 }
 
 TorqueSolution TorqueOptimizer::Solve(const TorqueProblemTerms& terms) {
-  QuadraticProgram qp = Formulate(terms);
-  QpSolution solution = solver_->Solve(qp);
-  if (log_) log_->push_back({qp, solution});
   TorqueSolution result;
-  result.status = solution.status;
-  if (solution.status != QpStatus::kSolved) return result;
   const int n = static_cast<int>(terms.dynamics->M.rows());
   const int nu = static_cast<int>(tau0_.size());
-  result.qacc = solution.x.head(n);
-  result.tau = solution.x.segment(n, nu);
-  result.corner_forces = solution.x.tail(solution.x.size() - n - nu);
-  result.objective = solution.objective;
+  CheckContactWeights(terms);
+  if (!condensed_.Formulate(terms, input_map_, tau0_, weights_)) {
+    QuadraticProgram qp = Formulate(terms);
+    QpSolution solution = solver_->Solve(qp);
+    if (log_) log_->push_back({qp, solution, qp});
+    result.status = solution.status;
+    if (solution.status != QpStatus::kSolved) return result;
+    result.qacc = solution.x.head(n);
+    result.tau = solution.x.segment(n, nu);
+    result.corner_forces = solution.x.tail(solution.x.size() - n - nu);
+    result.objective = solution.objective;
+    return result;
+  }
+  const QpSolution solution = solver_->Solve(condensed_.qp());
+  result.status = solution.status;
+  if (solution.status == QpStatus::kSolved) {
+    result.corner_forces = solution.x;
+    condensed_.Expand(terms, solution.x, &result.qacc, &result.tau);
+    result.objective = FullObjective(weights_, input_map_, tau0_, terms, result);
+  }
+  if (log_) {
+    QpSolution full = solution;
+    full.objective = result.objective;
+    if (solution.status == QpStatus::kSolved) {
+      full.x.resize(n + nu + solution.x.size());
+      full.x << result.qacc, result.tau, result.corner_forces;
+    }
+    log_->push_back({Formulate(terms), full, condensed_.qp()});
+  }
   return result;
 }
 

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "control/condensed_torque_qp.h"
 #include "control/qp.h"
 #include "model/constrained_dynamics.h"
 
@@ -46,9 +47,14 @@ struct TorqueSolution {
 // centre of pressure inside each sole.
 // one solved problem, for cross-checking backends on the problems of a real run
 struct LoggedQp {
-  QuadraticProgram qp;
-  QpSolution solution;
+  QuadraticProgram qp;       // the full problem (Formulate)
+  QpSolution solution;       // x = (θ̈, τ, f), its objective
+  QuadraticProgram solved;   // what the backend solved: the condensed qp over f, or qp
 };
+
+// the rows μf_z ∓ f_x ≥ 0, μf_z ∓ f_y ≥ 0 of each corner's friction pyramid, 4 per corner, over
+// `columns` unknowns of which the corner forces start at `first`
+Eigen::MatrixXd FrictionPyramidRows(int corners, double friction, int columns, int first);
 
 class TorqueOptimizer {
  public:
@@ -56,8 +62,9 @@ class TorqueOptimizer {
   TorqueOptimizer(Eigen::MatrixXd input_map, Eigen::VectorXd tau0, TorqueWeights weights,
                   std::unique_ptr<QpSolver> solver);
 
-  // the qp of one step (exposed for tests and for recording problems)
+  // the qp of one step over x = (θ̈, τ, f) (exposed for tests and for recording problems)
   QuadraticProgram Formulate(const TorqueProblemTerms& terms) const;
+  // solves the condensed qp over f (condensed_torque_qp.h) when it applies, else Formulate's
   TorqueSolution Solve(const TorqueProblemTerms& terms);
   const QpSolver& solver() const { return *solver_; }
   // every later Solve appends its problem and solution here (nullptr: none)
@@ -68,6 +75,7 @@ class TorqueOptimizer {
   Eigen::VectorXd tau0_;
   TorqueWeights weights_;
   std::unique_ptr<QpSolver> solver_;
+  CondensedTorqueQp condensed_;
   std::vector<LoggedQp>* log_ = nullptr;
 };
 

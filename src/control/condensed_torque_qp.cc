@@ -1,0 +1,175 @@
+#include "control/condensed_torque_qp.h"
+
+#include <cmath>
+#include <limits>
+
+#include "control/torque_optimization.h"
+#include "model/sole.h"
+
+namespace hbal {
+namespace {
+
+// a diagonal entry of R below this fraction of the largest: [M_b; J_C] has dependent rows
+constexpr double kRank = 1e-12;
+
+}  // namespace
+
+bool CondensedTorqueQp::FindActuatedRows(const Eigen::MatrixXd& st) {
+  const int n = static_cast<int>(st.rows()), nu = static_cast<int>(st.cols());
+  actuated_row_.assign(nu, -1);
+  driven_.assign(n, 0);
+  gear_.resize(nu);
+  for (int i = 0; i < nu; ++i) {
+    for (int r = 0; r < n; ++r) {
+      if (st(r, i) == 0) continue;
+      if (actuated_row_[i] >= 0 || driven_[r]) return false;
+      actuated_row_[i] = r;
+      driven_[r] = 1;
+      gear_[i] = st(r, i);
+    }
+    if (actuated_row_[i] < 0) return false;
+  }
+  base_row_.clear();
+  for (int r = 0; r < n; ++r) {
+    if (!driven_[r]) base_row_.push_back(r);
+  }
+  return true;
+}
+
+bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
+                                  const Eigen::MatrixXd& input_map, const Eigen::VectorXd& tau0,
+                                  const TorqueWeights& weights) {
+  const ConstrainedDynamics& dyn = *terms.dynamics;
+  const Eigen::MatrixXd& jp = terms.corner_jacobian;
+  if (weights.w_tau != 0 || std::isfinite(weights.torque_limit) || !(weights.w_a > 0) ||
+      !(weights.w_u > 0)) {
+    return false;
+  }
+  // Sᵀ of joint motors is the same every step
+  if (!(st_.size() == dyn.St.size() && st_ == dyn.St)) {
+    st_ = dyn.St;
+    structured_ = FindActuatedRows(st_);
+  }
+  if (!structured_) return false;
+  const int n = static_cast<int>(dyn.M.rows()), nu = static_cast<int>(dyn.St.cols());
+  const int nf = static_cast<int>(jp.rows()), m = static_cast<int>(dyn.Jc.rows());
+  const int k = static_cast<int>(input_map.rows());
+  const int nb = n - nu, p = nb + m, free = n - p;
+  if (free < 0) return false;
+  w_a_ = weights.w_a;
+
+  // τ = D⁻¹(M_a θ̈ + h_a − J_p,aᵀ f) from the actuated rows of eq. (4), so ÛᵀSᵀτ = B̃(...) = K θ̈ +
+  // ... with B̃ = ÛᵀSᵀD⁻¹ and K = B̃ M_a (M is symmetric: M_aᵀ is M's actuated columns)
+  m_actuated_ = dyn.M(Eigen::all, actuated_row_);
+  j_actuated_ = jp(Eigen::all, actuated_row_);
+  b_scaled_ = input_map * gear_.cwiseInverse().asDiagonal();
+  kt_.resize(n, k + 1);
+  kt_.leftCols(k).noalias() = m_actuated_ * b_scaled_.transpose();
+  kt_.col(k) = terms.qacc_star;
+
+  // A θ̈ = c + A_f f with A = [M_b; J_C]: M_b θ̈ = J_p,bᵀ f − h_b (eq. 4), J_C θ̈ = −J̇_C θ̇ (eq. 6),
+  // every row scaled to |A_i| = 1. A Aᵀ = L Lᵀ makes Q₁ = AᵀL⁻ᵀ orthonormal with Aᵀ = Q₁Lᵀ, so
+  // ζ₁ = Q₁ᵀθ̈ = L⁻¹(c + A_f f); Q₁ is never formed
+  at_.resize(n, p);
+  for (int j = 0; j < nb; ++j) at_.col(j) = dyn.M.row(base_row_[j]).transpose();
+  at_.rightCols(m) = dyn.Jc.transpose();
+  row_scale_ = at_.colwise().norm().cwiseInverse().transpose();
+  at_ *= row_scale_.asDiagonal();
+  gram_.setZero(p, p);
+  gram_.selfadjointView<Eigen::Lower>().rankUpdate(at_.transpose());
+  gram_llt_.compute(gram_);
+  if (gram_llt_.info() != Eigen::Success) return false;
+  const auto l = gram_llt_.matrixL();
+  const auto l_diagonal = gram_llt_.matrixLLT().diagonal();
+  if (p > 0 && !(l_diagonal.minCoeff() > kRank * l_diagonal.maxCoeff())) return false;
+  zeta10_.resize(p);
+  f_map_.setZero(p, nf);
+  for (int j = 0; j < nb; ++j) {
+    zeta10_[j] = -dyn.h[base_row_[j]];
+    f_map_.row(j) = jp.col(base_row_[j]).transpose();
+  }
+  zeta10_.tail(m) = -dyn.Jcdot_qvel;
+  zeta10_.array() *= row_scale_.array();
+  f_map_ = row_scale_.asDiagonal() * f_map_;
+  l.solveInPlace(zeta10_);
+  l.solveInPlace(f_map_);
+  // Q₁ᵀ[Kᵀ θ̈*] = [K₁ᵀ t₁]; with Q₂ the rest of an orthonormal basis, U_w = K Q₂ and t₂ = Q₂ᵀθ̈*
+  // are needed only as U_wU_wᵀ = KKᵀ − K₁K₁ᵀ and U_w t₂ = Kθ̈* − K₁t₁
+  rotated_.noalias() = at_.transpose() * kt_;
+  l.solveInPlace(rotated_);
+  const auto k1t = rotated_.leftCols(k);
+  const auto t1 = rotated_.col(k);
+  const auto kt = kt_.leftCols(k);
+
+  // ÛᵀSᵀτ = U_w ζ₂ + U_f f + u₀; with ū = u* + ÛᵀSᵀτ₀ (eq. 30), s = U_f f + δ is the residual at
+  // the best ζ₂ − t₂ = −U_wᵀN s / W_a, where it costs ½sᵀN s
+  u_f_.noalias() = k1t.transpose() * f_map_;
+  u_f_.noalias() -= b_scaled_ * j_actuated_.transpose();
+  delta_.noalias() = k1t.transpose() * zeta10_;
+  delta_.noalias() += b_scaled_ * dyn.h(actuated_row_);
+  delta_ -= terms.u_star;
+  delta_.noalias() -= input_map * tau0;
+  delta_.noalias() += kt.transpose() * kt_.col(k);
+  delta_.noalias() -= k1t.transpose() * t1;
+  n_inverse_.setIdentity(k, k);
+  n_inverse_ /= weights.w_u;
+  n_inverse_.noalias() += kt.transpose() * kt / w_a_;
+  n_inverse_.noalias() -= k1t.transpose() * k1t / w_a_;
+  n_llt_.compute(n_inverse_);
+  if (n_llt_.info() != Eigen::Success) return false;
+  v_ = u_f_;
+  n_llt_.matrixL().solveInPlace(v_);
+  scratch_ = delta_;
+  n_llt_.matrixL().solveInPlace(scratch_);
+
+  // ½fᵀH f + gᵀf: H = W_a FᵀF + U_fᵀN U_f + W_c, g = W_a Fᵀ(ζ₁₀ − t₁) + U_fᵀN δ (eq. 29)
+  Eigen::MatrixXd& h = qp_.H;
+  h.setZero(nf, nf);
+  h.selfadjointView<Eigen::Lower>().rankUpdate(f_map_.transpose(), w_a_);
+  h.selfadjointView<Eigen::Lower>().rankUpdate(v_.transpose());
+  for (int i = 0; i < nf; ++i) h(i, i) += terms.w_c[i / (3 * kSoleCorners)];
+  h.triangularView<Eigen::StrictlyUpper>() = h.transpose();
+  qp_.g.noalias() = f_map_.transpose() * (w_a_ * (zeta10_ - t1));
+  qp_.g.noalias() += v_.transpose() * scratch_;
+
+  // the friction pyramids and f_z ≥ 0, the same every step
+  const int corners = nf / 3;
+  if (corners != corners_ || weights.friction != friction_) {
+    const double inf = std::numeric_limits<double>::infinity();
+    qp_.A_eq.resize(0, nf);
+    qp_.b_eq.resize(0);
+    qp_.A_in = FrictionPyramidRows(corners, weights.friction, nf, 0);
+    qp_.b_in.setZero(4 * corners);
+    qp_.lower.setConstant(nf, -inf);
+    qp_.upper.setConstant(nf, inf);
+    for (int c = 0; c < corners; ++c) qp_.lower[3 * c + 2] = 0;
+    corners_ = corners;
+    friction_ = weights.friction;
+  }
+  return true;
+}
+
+void CondensedTorqueQp::Expand(const TorqueProblemTerms& terms, const Eigen::VectorXd& f,
+                               Eigen::VectorXd* qacc, Eigen::VectorXd* tau) {
+  const ConstrainedDynamics& dyn = *terms.dynamics;
+  const int k = static_cast<int>(kt_.cols()) - 1;
+  const auto l = gram_llt_.matrixL();
+  // v = θ̈* − KᵀN s / W_a, θ̈ = Q₁ζ₁ + (I − Q₁Q₁ᵀ)v = v + Q₁(ζ₁ − Q₁ᵀv), ζ₁ = ζ₁₀ + F f
+  scratch_ = delta_;
+  scratch_.noalias() += u_f_ * f;
+  n_llt_.solveInPlace(scratch_);  // N s
+  *qacc = kt_.col(k);
+  qacc->noalias() -= kt_.leftCols(k) * (scratch_ / w_a_);
+  zeta_.noalias() = at_.transpose() * *qacc;
+  l.solveInPlace(zeta_);
+  zeta_ = zeta10_ - zeta_;
+  zeta_.noalias() += f_map_ * f;
+  l.transpose().solveInPlace(zeta_);
+  qacc->noalias() += at_ * zeta_;
+  tau->noalias() = m_actuated_.transpose() * *qacc;
+  *tau += dyn.h(actuated_row_);
+  tau->noalias() -= j_actuated_.transpose() * f;
+  *tau = tau->cwiseQuotient(gear_);
+}
+
+}  // namespace hbal

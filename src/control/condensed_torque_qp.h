@@ -1,0 +1,67 @@
+// the torque optimisation of eqs. (29)-(32) condensed onto the corner forces f. the actuated rows
+// of the equation of motion (4) give τ from θ̈ and f; its base rows and the contact constraint
+// (6) fix 18 components of θ̈ given f: with A = [M_b; J_C] and Aᵀ = Q R, θ̈ = Q (ζ₁, ζ₂) where
+// ζ₁ = R⁻ᵀ(c + A_f f) and ζ₂ is free (R = Lᵀ from A Aᵀ = L Lᵀ, A's rows scaled to norm 1; Q is
+// never formed: only Q₁ = AᵀL⁻ᵀ and the projector I − Q₁Q₁ᵀ appear). Q is orthogonal, so W_a (eq. 32) costs ½W_a‖ζ − Qᵀθ̈*‖²,
+// and in ζ₂ only that and the rank-k term of u (eq. 30) remain: ζ₂ is minimised out in closed
+// form through a k x k cholesky (push-through identity). what is left is a qp over the 24
+// corner forces whose only constraints are the friction pyramids; its minimiser, expanded, is
+// the full problem's (the minimiser is unique). for W_τ = 0, no torque limit and an Sᵀ with one
+// nonzero per actuator (one joint each); otherwise TorqueOptimizer::Formulate is used.
+#ifndef HBAL_CONTROL_CONDENSED_TORQUE_QP_H_
+#define HBAL_CONTROL_CONDENSED_TORQUE_QP_H_
+
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "control/qp.h"
+
+namespace hbal {
+
+struct TorqueProblemTerms;
+struct TorqueWeights;
+
+class CondensedTorqueQp {
+ public:
+  // builds the qp over f; false when the condensed form does not apply (see above, or W_a,
+  // W_u ≤ 0, or dependent rows in [M_b; J_C])
+  bool Formulate(const TorqueProblemTerms& terms, const Eigen::MatrixXd& input_map,
+                 const Eigen::VectorXd& tau0, const TorqueWeights& weights);
+  const QuadraticProgram& qp() const { return qp_; }
+  // θ̈ and τ of the full problem's minimiser with corner forces f, after a true Formulate
+  void Expand(const TorqueProblemTerms& terms, const Eigen::VectorXd& f, Eigen::VectorXd* qacc,
+              Eigen::VectorXd* tau);
+
+ private:
+  // the row of Sᵀ each actuator drives (gear_ its entry) and the rows none drives
+  bool FindActuatedRows(const Eigen::MatrixXd& st);
+
+  Eigen::MatrixXd st_;  // the Sᵀ they were found for
+  bool structured_ = false;
+  std::vector<int> actuated_row_, base_row_;
+  std::vector<char> driven_;
+  Eigen::VectorXd gear_;
+  Eigen::MatrixXd at_;                     // Aᵀ = [M_bᵀ J_Cᵀ], each column scaled to 1
+  Eigen::VectorXd row_scale_;
+  Eigen::MatrixXd gram_;                   // A Aᵀ = L Lᵀ
+  Eigen::LLT<Eigen::MatrixXd> gram_llt_;
+  Eigen::MatrixXd f_map_;                  // F = L⁻¹A_f: ζ₁ = ζ₁₀ + F f
+  Eigen::VectorXd zeta10_;
+  Eigen::MatrixXd m_actuated_, j_actuated_;  // M_aᵀ, J_p's columns, at the actuated rows
+  Eigen::MatrixXd b_scaled_;               // B̃ = ÛᵀSᵀ D⁻¹, D the actuated entries of Sᵀ
+  Eigen::MatrixXd kt_;                     // [Kᵀ θ̈*], K = B̃ M_a
+  Eigen::MatrixXd rotated_;                // Q₁ᵀ[Kᵀ θ̈*] = [K₁ᵀ t₁]
+  Eigen::MatrixXd u_f_, v_, n_inverse_;    // U_f, L⁻¹U_f, N⁻¹ = I/W_u + U_wU_wᵀ/W_a = L Lᵀ
+  Eigen::LLT<Eigen::MatrixXd> n_llt_;
+  Eigen::VectorXd delta_, scratch_, zeta_;
+  double w_a_ = 1;
+  int corners_ = -1;
+  double friction_ = -1;
+  QuadraticProgram qp_;
+};
+
+}  // namespace hbal
+
+#endif  // HBAL_CONTROL_CONDENSED_TORQUE_QP_H_
