@@ -82,55 +82,51 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   const auto l = gram_llt_.matrixL();
   const auto l_diagonal = gram_llt_.matrixLLT().diagonal();
   if (p > 0 && !(l_diagonal.minCoeff() > kRank * l_diagonal.maxCoeff())) return false;
-  zeta10_.resize(p);
-  f_map_.setZero(p, nf);
+  // [F ζ₁₀] = L⁻¹[A_f c]
+  f_map_.setZero(p, nf + 1);
   for (int j = 0; j < nb; ++j) {
-    zeta10_[j] = -dyn.h[base_row_[j]];
-    f_map_.row(j) = jp.col(base_row_[j]).transpose();
+    f_map_.row(j).head(nf) = jp.col(base_row_[j]).transpose();
+    f_map_(j, nf) = -dyn.h[base_row_[j]];
   }
-  zeta10_.tail(m) = -dyn.Jcdot_qvel;
-  zeta10_.array() *= row_scale_.array();
+  f_map_.col(nf).tail(m) = -dyn.Jcdot_qvel;
   f_map_ = row_scale_.asDiagonal() * f_map_;
-  l.solveInPlace(zeta10_);
   l.solveInPlace(f_map_);
+  zeta10_ = f_map_.col(nf);
   // Q₁ᵀ[Kᵀ θ̈*] = [K₁ᵀ t₁]; with Q₂ the rest of an orthonormal basis, U_w = K Q₂ and t₂ = Q₂ᵀθ̈*
-  // are needed only as U_wU_wᵀ = KKᵀ − K₁K₁ᵀ and U_w t₂ = Kθ̈* − K₁t₁
+  // are needed only in [U_w t₂]ᵀ[U_w t₂] = [Kᵀ θ̈*]ᵀ[Kᵀ θ̈*] − [K₁ᵀ t₁]ᵀ[K₁ᵀ t₁]
   rotated_.noalias() = at_.transpose() * kt_;
   l.solveInPlace(rotated_);
-  const auto k1t = rotated_.leftCols(k);
   const auto t1 = rotated_.col(k);
-  const auto kt = kt_.leftCols(k);
+  gram_k_.noalias() = kt_.transpose() * kt_;
+  gram_k_.noalias() -= rotated_.transpose() * rotated_;
 
   // ÛᵀSᵀτ = U_w ζ₂ + U_f f + u₀; with ū = u* + ÛᵀSᵀτ₀ (eq. 30), s = U_f f + δ is the residual at
-  // the best ζ₂ − t₂ = −U_wᵀN s / W_a, where it costs ½sᵀN s
-  u_f_.noalias() = k1t.transpose() * f_map_;
-  u_f_.noalias() -= b_scaled_ * j_actuated_.transpose();
-  delta_.noalias() = k1t.transpose() * zeta10_;
-  delta_.noalias() += b_scaled_ * dyn.h(actuated_row_);
-  delta_ -= terms.u_star;
-  delta_.noalias() -= input_map * tau0;
-  delta_.noalias() += kt.transpose() * kt_.col(k);
-  delta_.noalias() -= k1t.transpose() * t1;
-  n_inverse_.setIdentity(k, k);
-  n_inverse_ /= weights.w_u;
-  n_inverse_.noalias() += kt.transpose() * kt / w_a_;
-  n_inverse_.noalias() -= k1t.transpose() * k1t / w_a_;
+  // the best ζ₂ − t₂ = −U_wᵀN s / W_a, where it costs ½sᵀN s. [U_f δ] = K₁[F ζ₁₀] − B̃[J_p,aᵀ 0]
+  // + (0, B̃h_a − ū + U_w t₂)
+  u_f_.noalias() = rotated_.leftCols(k).transpose() * f_map_;
+  u_f_.leftCols(nf).noalias() -= b_scaled_ * j_actuated_.transpose();
+  u_f_.col(nf).noalias() += b_scaled_ * dyn.h(actuated_row_);
+  u_f_.col(nf) -= terms.u_star;
+  u_f_.col(nf).noalias() -= input_map * tau0;
+  u_f_.col(nf) += gram_k_.col(k).head(k);
+  n_inverse_ = gram_k_.topLeftCorner(k, k) / w_a_;
+  n_inverse_.diagonal().array() += 1 / weights.w_u;
   n_llt_.compute(n_inverse_);
   if (n_llt_.info() != Eigen::Success) return false;
   v_ = u_f_;
-  n_llt_.matrixL().solveInPlace(v_);
-  scratch_ = delta_;
-  n_llt_.matrixL().solveInPlace(scratch_);
+  n_llt_.matrixL().solveInPlace(v_);  // L_N⁻¹[U_f δ]
 
-  // ½fᵀH f + gᵀf: H = W_a FᵀF + U_fᵀN U_f + W_c, g = W_a Fᵀ(ζ₁₀ − t₁) + U_fᵀN δ (eq. 29)
+  // ½fᵀH f + gᵀf: H = W_a FᵀF + U_fᵀN U_f + W_c, g = W_a Fᵀ(ζ₁₀ − t₁) + U_fᵀN δ (eq. 29), as the
+  // first nf rows and the last row of W_a[F ζ₁₀−t₁]ᵀ[F ζ₁₀−t₁] + [U_f δ]ᵀN[U_f δ]
+  f_map_.col(nf) -= t1;
+  h_.setZero(nf + 1, nf + 1);
+  h_.selfadjointView<Eigen::Lower>().rankUpdate(f_map_.transpose(), w_a_);
+  h_.selfadjointView<Eigen::Lower>().rankUpdate(v_.transpose());
   Eigen::MatrixXd& h = qp_.H;
-  h.setZero(nf, nf);
-  h.selfadjointView<Eigen::Lower>().rankUpdate(f_map_.transpose(), w_a_);
-  h.selfadjointView<Eigen::Lower>().rankUpdate(v_.transpose());
+  h = h_.topLeftCorner(nf, nf);
   for (int i = 0; i < nf; ++i) h(i, i) += terms.w_c[i / (3 * kSoleCorners)];
   h.triangularView<Eigen::StrictlyUpper>() = h.transpose();
-  qp_.g.noalias() = f_map_.transpose() * (w_a_ * (zeta10_ - t1));
-  qp_.g.noalias() += v_.transpose() * scratch_;
+  qp_.g = h_.row(nf).head(nf).transpose();
 
   // the friction pyramids and f_z ≥ 0, the same every step
   const int corners = nf / 3;
@@ -155,15 +151,16 @@ void CondensedTorqueQp::Expand(const TorqueProblemTerms& terms, const Eigen::Vec
   const int k = static_cast<int>(kt_.cols()) - 1;
   const auto l = gram_llt_.matrixL();
   // v = θ̈* − KᵀN s / W_a, θ̈ = Q₁ζ₁ + (I − Q₁Q₁ᵀ)v = v + Q₁(ζ₁ − Q₁ᵀv), ζ₁ = ζ₁₀ + F f
-  scratch_ = delta_;
-  scratch_.noalias() += u_f_ * f;
+  const int nf = static_cast<int>(f.size());
+  scratch_ = u_f_.col(nf);
+  scratch_.noalias() += u_f_.leftCols(nf) * f;
   n_llt_.solveInPlace(scratch_);  // N s
   *qacc = kt_.col(k);
   qacc->noalias() -= kt_.leftCols(k) * (scratch_ / w_a_);
   zeta_.noalias() = at_.transpose() * *qacc;
   l.solveInPlace(zeta_);
   zeta_ = zeta10_ - zeta_;
-  zeta_.noalias() += f_map_ * f;
+  zeta_.noalias() += f_map_.leftCols(nf) * f;
   l.transpose().solveInPlace(zeta_);
   qacc->noalias() += at_ * zeta_;
   tau->noalias() = m_actuated_.transpose() * *qacc;

@@ -47,15 +47,17 @@ class CondensedTorqueQp {
   Eigen::VectorXd row_scale_;
   Eigen::MatrixXd gram_;                   // A Aᵀ = L Lᵀ
   Eigen::LLT<Eigen::MatrixXd> gram_llt_;
-  Eigen::MatrixXd f_map_;                  // F = L⁻¹A_f: ζ₁ = ζ₁₀ + F f
+  Eigen::MatrixXd f_map_;                  // [F ζ₁₀ − t₁], F = L⁻¹A_f: ζ₁ = ζ₁₀ + F f
   Eigen::VectorXd zeta10_;
   Eigen::MatrixXd m_actuated_, j_actuated_;  // M_aᵀ, J_p's columns, at the actuated rows
   Eigen::MatrixXd b_scaled_;               // B̃ = ÛᵀSᵀ D⁻¹, D the actuated entries of Sᵀ
   Eigen::MatrixXd kt_;                     // [Kᵀ θ̈*], K = B̃ M_a
   Eigen::MatrixXd rotated_;                // Q₁ᵀ[Kᵀ θ̈*] = [K₁ᵀ t₁]
-  Eigen::MatrixXd u_f_, v_, n_inverse_;    // U_f, L⁻¹U_f, N⁻¹ = I/W_u + U_wU_wᵀ/W_a = L Lᵀ
+  Eigen::MatrixXd gram_k_;                 // [U_w t₂]ᵀ[U_w t₂]
+  Eigen::MatrixXd u_f_, v_, n_inverse_;    // [U_f δ], L_N⁻¹[U_f δ], N⁻¹ = I/W_u + U_wU_wᵀ/W_a
+  Eigen::MatrixXd h_;                      // H and gᵀ below it (lower triangle)
   Eigen::LLT<Eigen::MatrixXd> n_llt_;
-  Eigen::VectorXd delta_, scratch_, zeta_;
+  Eigen::VectorXd scratch_, zeta_;
   double w_a_ = 1;
   int corners_ = -1;
   double friction_ = -1;
