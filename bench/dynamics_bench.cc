@@ -26,7 +26,7 @@ void BM_PhiAtOnePose(benchmark::State& state) {
 }
 BENCHMARK(BM_PhiAtOnePose)->Unit(benchmark::kMicrosecond);
 
-// all of eqs. (4)-(7) with a non-zero velocity (J̇_C θ̇ by central difference)
+// all of eqs. (4)-(7) with a non-zero velocity
 void BM_FullConstrainedDynamics(benchmark::State& state) {
   Robot robot = Robot::Load(HumanoidPath());
   std::vector<int> feet = robot.BodyIds({"left_foot", "right_foot"});

@@ -4,34 +4,43 @@
 #include <Eigen/Eigenvalues>
 
 #include "model/error.h"
-#include "model/tangent.h"
 
 namespace hbal {
 namespace {
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// sets qpos and runs the position-dependent kinematics that mj_jac needs
-void SetKinematics(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos) {
-  Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = qpos;
-  mj_kinematics(m, d);
-  mj_comPos(m, d);
-}
-
-// J̇_C θ̇ by a central difference of J_C along θ̇ in the tangent space; the step is scaled so
-// that the pose moves by about 1e-6 whatever |θ̇| is.
-Eigen::VectorXd ContactJacobianRate(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
-                                    const Eigen::VectorXd& qvel,
+// J̇_C θ̇ from the velocity stage in d (mj_comVel: cvel, cdof_dot at θ, θ̇): the bodies'
+// accelerations at θ̈ = 0 without gravity, the recursion of mj_rne, cacc = cacc_parent +
+// Σ cdof_dot θ̇, moved from the com frame to each body's origin as mj_objectAcceleration does
+// (the classical acceleration: plus ω × v), translational rows first
+Eigen::VectorXd ContactJacobianRate(const mjModel* m, const mjData* d,
                                     const std::vector<int>& contact_bodies) {
-  const int rows = 6 * static_cast<int>(contact_bodies.size());
-  double speed = qvel.norm();
-  if (rows == 0 || speed == 0) return Eigen::VectorXd::Zero(rows);
-  double step = 1e-6 / speed;
-  SetKinematics(m, d, IntegratePose(m, qpos, qvel, step));
-  Eigen::MatrixXd jac_plus = ContactJacobian(m, d, contact_bodies);
-  SetKinematics(m, d, IntegratePose(m, qpos, qvel, -step));
-  Eigen::MatrixXd jac_minus = ContactJacobian(m, d, contact_bodies);
-  return (jac_plus - jac_minus) * qvel / (2 * step);
+  Eigen::VectorXd rate(6 * contact_bodies.size());
+  if (contact_bodies.empty()) return rate;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> cacc(6, m->nbody);
+  cacc.col(0).setZero();
+  for (int b = 1; b < m->nbody; ++b) {
+    cacc.col(b) = cacc.col(m->body_parentid[b]);
+    for (int j = m->body_dofadr[b]; j < m->body_dofadr[b] + m->body_dofnum[b]; ++j) {
+      cacc.col(b) += Eigen::Map<const Eigen::Matrix<double, 6, 1>>(d->cdof_dot + 6 * j) *
+                     d->qvel[j];
+    }
+  }
+  for (size_t i = 0; i < contact_bodies.size(); ++i) {
+    const int b = contact_bodies[i];
+    // from the com of the body's tree to its origin: lin += rot × (p − c)
+    const Eigen::Vector3d offset = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * b) -
+                                   Eigen::Map<const Eigen::Vector3d>(
+                                       d->subtree_com + 3 * m->body_rootid[b]);
+    const Eigen::Vector3d omega = Eigen::Map<const Eigen::Vector3d>(d->cvel + 6 * b);
+    const Eigen::Vector3d velocity =
+        Eigen::Map<const Eigen::Vector3d>(d->cvel + 6 * b + 3) + omega.cross(offset);
+    const Eigen::Vector3d alpha = cacc.col(b).head<3>();
+    rate.segment<3>(6 * i) = cacc.col(b).tail<3>() + alpha.cross(offset) + omega.cross(velocity);
+    rate.segment<3>(6 * i + 3) = alpha;
+  }
+  return rate;
 }
 
 }  // namespace
@@ -67,7 +76,6 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
   }
   ConstrainedDynamics dyn;
   const bool all = terms != DynamicsTerms::kPhiOnly;
-  if (all) dyn.Jcdot_qvel = ContactJacobianRate(m, d, qpos, qvel, contact_bodies);
 
   Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = qpos;
   Eigen::Map<Eigen::VectorXd>(d->qvel, nv) = qvel;
@@ -97,6 +105,7 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
   // eq. (5): generalized force = actuator_momentᵀ · actuator force
   dyn.St = Eigen::Map<const RowMatrix>(d->actuator_moment, nu, nv).transpose();
   dyn.Jc = ContactJacobian(m, d, contact_bodies);
+  if (all) dyn.Jcdot_qvel = ContactJacobianRate(m, d, contact_bodies);
   if (terms == DynamicsTerms::kEquationOfMotion) return dyn;
 
   // eq. (7) with the cholesky factor of M; J_C M⁻¹ J_Cᵀ is factored, never inverted

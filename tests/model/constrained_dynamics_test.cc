@@ -154,9 +154,11 @@ TEST_F(ConstrainedDynamicsTest, ContactJacobianRateIsTheFootAccelerationAtZeroQa
     mj_rnePostConstraint(model.get(), data.get());
     double acc[6];  // rotational, then translational
     mj_objectAcceleration(model.get(), data.get(), mjOBJ_BODY, foot, acc, 0);
-    // the central difference of J_C errs by about (1e-6)² relative: 1e-6 is ample
+    // the same recursion as mujoco's: equal to round-off
     EXPECT_LE((dyn.Jcdot_qvel.segment<3>(6 * i + 3) - Eigen::Map<Eigen::Vector3d>(acc)).norm(),
-              1e-6 * scale);
+              1e-12 * scale);
+    // (its translational part is not the classical acceleration in 2.2: the second difference
+    // above checks ours)
   }
 }
 
