@@ -9,6 +9,19 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# x86-64-v3 (AVX2, FMA) when the machine that builds has it: Eigen's small products make a
+# controller tick ~20 % faster (README, Speed). elsewhere, or with -DHBAL_X86_64_V3=OFF, the
+# baseline x86-64 of debian's own packages
+include(CheckCXXSourceRuns)
+set(CMAKE_REQUIRED_QUIET ON)
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"x86-64-v3\") ? 0 : 1; }"
+                      HBAL_BUILD_CPU_IS_X86_64_V3)
+option(HBAL_X86_64_V3 "compile for x86-64-v3 (AVX2, FMA)" ${HBAL_BUILD_CPU_IS_X86_64_V3})
+if(HBAL_X86_64_V3)
+  add_compile_options(-march=x86-64-v3)
+endif()
+message(STATUS "x86-64-v3 (AVX2, FMA): ${HBAL_X86_64_V3}")
+
 # debian's mujocoConfig.cmake names a qhull include folder that its package does not ship,
 # so the library is found by hand.
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
