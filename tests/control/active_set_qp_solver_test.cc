@@ -14,28 +14,19 @@
 #include "control/ipopt_qp_solver.h"
 #include "control/qp.h"
 #include "model/error.h"
+#include "qp_test_util.h"
 
 namespace hbal {
 namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+using testing::RandomMatrix;
+using testing::RelativeError;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-MatrixXd Normal(int rows, int cols, std::mt19937& rng) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  MatrixXd x(rows, cols);
-  for (int i = 0; i < x.size(); ++i) x.data()[i] = normal(rng);
-  return x;
-}
-
 double Uniform(std::mt19937& rng) { return std::uniform_real_distribution<double>(0, 1)(rng); }
-
-// |x − reference|∞ over 1 + |reference|∞
-double RelativeError(const VectorXd& x, const VectorXd& reference) {
-  return (x - reference).lpNorm<Eigen::Infinity>() / (1 + reference.lpNorm<Eigen::Infinity>());
-}
 
 // the solver's own guarantee: feasibility_tolerance·(1 + the largest |right-hand side|)
 double Tolerance(const QuadraticProgram& qp, double feasibility_tolerance = 1e-9) {
@@ -87,26 +78,26 @@ enum class Curvature {
 // exactly), so it is feasible; bounds are finite with probability 0.35 each
 QuadraticProgram RandomFeasibleProblem(int n, int m_eq, int m_in, Curvature curvature,
                                        std::mt19937& rng) {
-  const VectorXd x0 = 3 * Normal(n, 1, rng);
-  const MatrixXd A_eq = Normal(m_eq, n, rng);
+  const VectorXd x0 = 3 * RandomMatrix(n, 1, rng);
+  const MatrixXd A_eq = RandomMatrix(m_eq, n, rng);
   MatrixXd H;
   if (curvature == Curvature::kDefinite) {
-    const MatrixXd L = Normal(n, n, rng);
+    const MatrixXd L = RandomMatrix(n, n, rng);
     H = L * L.transpose() / n + 0.05 * MatrixXd::Identity(n, n);
   } else {
     // curvature on the null space, plus some along half the range of A_eqᵀ: the rest of the
     // range is flat (H has rank below n)
     const MatrixXd N = NullBasis(A_eq);
-    const MatrixXd B = Normal(static_cast<int>(N.cols()), static_cast<int>(N.cols()), rng);
+    const MatrixXd B = RandomMatrix(static_cast<int>(N.cols()), static_cast<int>(N.cols()), rng);
     H = N * (B * B.transpose() / n + 0.05 * MatrixXd::Identity(N.cols(), N.cols())) * N.transpose();
     const MatrixXd Y = A_eq.topRows(m_eq / 2).transpose();
     H += Y * Y.transpose() / n;
     H = 0.5 * (H + H.transpose());
   }
-  QuadraticProgram qp = EmptyProblem(H, 5 * Normal(n, 1, rng));
+  QuadraticProgram qp = EmptyProblem(H, 5 * RandomMatrix(n, 1, rng));
   qp.A_eq = A_eq;
   qp.b_eq = A_eq * x0;
-  qp.A_in = Normal(m_in, n, rng);
+  qp.A_in = RandomMatrix(m_in, n, rng);
   qp.b_in = qp.A_in * x0;
   for (int i = 0; i < m_in; ++i) qp.b_in[i] -= Uniform(rng) < 0.3 ? 0.0 : 2 * Uniform(rng);
   for (int i = 0; i < n; ++i) {
@@ -126,21 +117,21 @@ QuadraticProgram TorqueShapedProblem(double w_tau, std::mt19937& rng, bool torqu
   const int na = 38, nu = 32, nf = 24, corners = 8, nc = 12;
   const int n = na + nu + nf;
   const double mu = 0.8;
-  const MatrixXd L = Normal(na, na, rng);
+  const MatrixXd L = RandomMatrix(na, na, rng);
   const MatrixXd M = L * L.transpose() / na + 0.2 * MatrixXd::Identity(na, na);
-  const MatrixXd Jp = 0.3 * Normal(nf, na, rng);
-  const MatrixXd Jc = Normal(nc, na, rng);
-  const MatrixXd B = 0.5 * Normal(5, nu, rng);
+  const MatrixXd Jp = 0.3 * RandomMatrix(nf, na, rng);
+  const MatrixXd Jc = RandomMatrix(nc, na, rng);
+  const MatrixXd B = 0.5 * RandomMatrix(5, nu, rng);
   MatrixXd H = MatrixXd::Zero(n, n);
   H.topLeftCorner(na, na).setIdentity();
   H.block(na, na, nu, nu) = B.transpose() * B + w_tau * MatrixXd::Identity(nu, nu);
   H.bottomRightCorner(nf, nf) = 1e-3 * MatrixXd::Identity(nf, nf);
   VectorXd g(n);
-  g << -Normal(na, 1, rng), -20 * B.transpose() * Normal(5, 1, rng), VectorXd::Zero(nf);
+  g << -RandomMatrix(na, 1, rng), -20 * B.transpose() * RandomMatrix(5, 1, rng), VectorXd::Zero(nf);
   QuadraticProgram qp = EmptyProblem(H, g);
 
   VectorXd x0(n);
-  x0 << Normal(na, 1, rng), 10 * Normal(nu, 1, rng), VectorXd::Zero(nf);
+  x0 << RandomMatrix(na, 1, rng), 10 * RandomMatrix(nu, 1, rng), VectorXd::Zero(nf);
   for (int c = 0; c < corners; ++c) {
     const double fz = Uniform(rng) < 0.25 ? 0.0 : 150 * Uniform(rng);
     x0[na + nu + 3 * c] = mu * fz * (Uniform(rng) < 0.25 ? 1.0 : 2 * Uniform(rng) - 1);
@@ -251,9 +242,9 @@ TEST(ActiveSetQpSolverTest, NameIsActiveSet) {
 // no constraints: x = −H⁻¹g, found with no dual step
 TEST(ActiveSetQpSolverTest, UnconstrainedIsNewtonStep) {
   std::mt19937 rng(1);
-  const MatrixXd L = Normal(12, 12, rng);
+  const MatrixXd L = RandomMatrix(12, 12, rng);
   const QuadraticProgram qp =
-      EmptyProblem(L * L.transpose() + MatrixXd::Identity(12, 12), Normal(12, 1, rng));
+      EmptyProblem(L * L.transpose() + MatrixXd::Identity(12, 12), RandomMatrix(12, 1, rng));
   ActiveSetQpSolver solver;
   const QpSolution solution = solver.Solve(qp);
   ASSERT_EQ(solution.status, QpStatus::kSolved);
@@ -459,7 +450,7 @@ QuadraticProgram RandomInfeasibleProblem(int kind, std::mt19937& rng) {
     }
     case 3: {  // a combination of the equality rows with the wrong right-hand side
       const int m = static_cast<int>(qp.A_eq.rows());
-      const VectorXd w = Normal(m, 1, rng);
+      const VectorXd w = RandomMatrix(m, 1, rng);
       qp.A_eq.conservativeResize(m + 1, n);
       qp.b_eq.conservativeResize(m + 1);
       qp.A_eq.row(m) = w.transpose() * qp.A_eq.topRows(m);
@@ -493,8 +484,8 @@ TEST(ActiveSetQpSolverTest, InfeasibleProblemsAreReported) {
 TEST(ActiveSetQpSolverTest, WarmStartMatchesColdWithFewerIterations) {
   std::mt19937 rng(77);
   const QuadraticProgram base = TorqueShapedProblem(0.0, rng);
-  const VectorXd dg = Normal(base.variables(), 1, rng);
-  const VectorXd db = 5 * Normal(static_cast<int>(base.b_eq.rows()), 1, rng);
+  const VectorXd dg = RandomMatrix(base.variables(), 1, rng);
+  const VectorXd db = 5 * RandomMatrix(static_cast<int>(base.b_eq.rows()), 1, rng);
   ActiveSetQpSolver warm;
   ActiveSetQpOptions cold_options;
   cold_options.warm_start = false;

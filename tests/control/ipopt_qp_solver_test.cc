@@ -14,25 +14,17 @@
 
 #include "control/qp.h"
 #include "model/error.h"
+#include "qp_test_util.h"
 
 namespace hbal {
 namespace {
 
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+using testing::RandomMatrix;
+using testing::RelativeError;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-MatrixXd RandomMatrix(int rows, int cols, std::mt19937& rng) {
-  std::normal_distribution<double> normal(0.0, 1.0);
-  MatrixXd x(rows, cols);
-  for (int i = 0; i < x.size(); ++i) x.data()[i] = normal(rng);
-  return x;
-}
-
-double RelativeError(const VectorXd& x, const VectorXd& reference) {
-  return (x - reference).lpNorm<Eigen::Infinity>() / (1 + reference.lpNorm<Eigen::Infinity>());
-}
 
 // min ½xᵀHx + gᵀx s.t. A x = b with H = LLᵀ + I: strictly convex, no bounds
 QuadraticProgram EqualityProblem(int n, int m, unsigned seed) {
@@ -439,13 +431,13 @@ TEST(IpoptQpSolverTest, WarmStartedSequenceMatchesColdSolves) {
 
 TEST(IpoptQpSolverTest, PrintsNothing) {
   const FeasibleProblem p = RandomFeasibleProblem(10, 3, 4, 12);
-  testing::internal::CaptureStdout();
+  ::testing::internal::CaptureStdout();
   {
     IpoptQpSolver solver;
     solver.Solve(p.qp);
     solver.Solve(p.qp);
   }
-  const std::string output = testing::internal::GetCapturedStdout();
+  const std::string output = ::testing::internal::GetCapturedStdout();
   EXPECT_EQ(output, "");  // exact: no banner, no iteration log
 }
 
