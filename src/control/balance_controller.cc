@@ -1,6 +1,7 @@
 #include "control/balance_controller.h"
 
 #include <chrono>
+#include <cmath>
 #include <utility>
 
 #include "model/constrained_dynamics.h"
@@ -85,9 +86,22 @@ ControlStep BalanceController::Step(const mjData* measured) {
   TorqueSolution solution = optimizer_.Solve(terms);
   step.qp_us = MicrosecondsSince(qp_start);
   step.status = solution.status;
+  step.expected_fz = Eigen::VectorXd::Constant(soles.size(), std::nan(""));
+  step.expected_cop = Eigen::MatrixX2d::Constant(soles.size(), 2, std::nan(""));
   if (solution.status == QpStatus::kSolved) {
     last_tau_ = solution.tau;
     step.corner_forces = solution.corner_forces;
+    for (size_t b = 0; b < soles.size(); ++b) {
+      double fz = 0;
+      Eigen::Vector2d moment = Eigen::Vector2d::Zero();
+      for (int c = 0; c < kSoleCorners; ++c) {
+        const double f = solution.corner_forces[3 * (kSoleCorners * b + c) + 2];
+        fz += f;
+        moment += f * soles[b].corners[c].head<2>();
+      }
+      step.expected_fz[b] = fz;
+      if (fz > 1e-9) step.expected_cop.row(b) = (moment / fz).transpose();
+    }
   } else {
     ++failed_solves_;
   }

@@ -27,6 +27,10 @@ struct ControlStep {
   Eigen::VectorXd u_star;     // −K x̂, k
   Eigen::VectorXd u_applied;  // ÛᵀSᵀ(τ − τ₀) of the applied τ, k
   Eigen::VectorXd corner_forces;  // the qp's expected corner forces (empty on failure)
+  // per contact body of the model: the vertical force and centre of pressure (x, y) the qp
+  // expects from its corner forces (NaN on failure)
+  Eigen::VectorXd expected_fz;
+  Eigen::MatrixX2d expected_cop;
   QpStatus status = QpStatus::kFailed;
   double qp_us = 0;           // wall time of the qp solve
   double total_us = 0;        // wall time of the whole step

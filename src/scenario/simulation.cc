@@ -257,6 +257,16 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     for (size_t b = 0; b < foot_list.size(); ++b) {
       row.insert(row.end(), {forces.fz[b], forces.cop[b].x(), forces.cop[b].y()});
       row.insert(row.end(), d->xpos + 3 * foot_list[b], d->xpos + 3 * foot_list[b] + 3);
+      // what the qp expected of this foot, NaN if it is not a contact of the running controller
+      const auto& contacts = model.contact_bodies;
+      const auto it = std::find(contacts.begin(), contacts.end(), foot_list[b]);
+      const int c = static_cast<int>(it - contacts.begin());
+      if (controlled && it != contacts.end() && c < control.expected_fz.size()) {
+        row.insert(row.end(), {control.expected_fz[c], control.expected_cop(c, 0),
+                               control.expected_cop(c, 1)});
+      } else {
+        row.insert(row.end(), 3, std::nan(""));
+      }
     }
     Eigen::Vector3d push_total = Eigen::Vector3d::Zero();
     for (const PushArrow& arrow : arrows) push_total += arrow.force;

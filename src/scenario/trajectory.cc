@@ -11,7 +11,8 @@ int Trajectory::Column(const std::string& name) const {
 }
 
 // reduced quantities for k modes (NaN beyond a controller's own k), the base, the com, each
-// foot's force, centre of pressure and position, the pushes, torques
+// foot's force, centre of pressure and position, the qp's expected force and centre of pressure,
+// the pushes, torques
 std::vector<std::string> TrajectoryColumns(const Robot& robot, int k,
                                            const std::vector<int>& foot_list) {
   const mjModel* m = robot.model();
@@ -24,7 +25,8 @@ std::vector<std::string> TrajectoryColumns(const Robot& robot, int k,
     columns.push_back(column);
   }
   for (int body : foot_list) {
-    for (const char* prefix : {"fz_", "copx_", "copy_", "x_", "y_", "z_"}) {
+    for (const char* prefix : {"fz_", "copx_", "copy_", "x_", "y_", "z_", "qp_fz_", "qp_copx_",
+                               "qp_copy_"}) {
       columns.push_back(prefix + robot.BodyName(body));
     }
   }

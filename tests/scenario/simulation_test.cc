@@ -56,6 +56,33 @@ TEST(SimulationTest, PushActsForItsIntervalWithItsForce) {
   EXPECT_GT(t.rows.back()[com_x] - t.rows[0][com_x], 1e-3);
 }
 
+TEST(SimulationTest, ExpectedFootForcesAreTheOnesMujocoMeasures) {
+  // a 100 N push, which the robot survives: the soles stay flat, so mujoco's contacts should
+  // give the forces the qp expected of its rigid flat-foot model
+  Scenario s = MakeScenario("expected_forces", std::string("duration: 0.5\n") + kController +
+                                                   "pushes:\n  - {body: chest, force: [100, 0, "
+                                                   "0], start: 0.1, end: 0.2}\n");
+  RunResult r = RunScenario(s);
+  ASSERT_FALSE(r.fell);
+  const Trajectory& t = r.trajectory;
+  for (const std::string foot : {"left_foot", "right_foot"}) {
+    const int fz = t.Column("fz_" + foot), qp_fz = t.Column("qp_fz_" + foot);
+    const int copx = t.Column("copx_" + foot), qp_copx = t.Column("qp_copx_" + foot);
+    ASSERT_GE(qp_fz, 0);
+    ASSERT_GE(qp_copx, 0);
+    double fz_error = 0, cop_error = 0;
+    // from 10 ms on: the soft contacts need a few steps to take up the first step's torques
+    for (size_t i = 10; i < t.rows.size(); ++i) {
+      fz_error = std::max(fz_error, std::abs(t.rows[i][fz] - t.rows[i][qp_fz]));
+      cop_error = std::max(cop_error, std::abs(t.rows[i][copx] - t.rows[i][qp_copx]));
+    }
+    // 1% of the 589 N weight and 2 mm (measured 2.3 N, 0.7 mm): a rigid-contact qp against
+    // mujoco's soft contacts; a wrong corner or sign would be off by centimetres
+    EXPECT_LT(fz_error, 5.9) << foot;
+    EXPECT_LT(cop_error, 2e-3) << foot;
+  }
+}
+
 TEST(SimulationTest, SameScenarioSameNumbers) {
   Scenario s = MakeScenario("repeat", std::string("duration: 0.15\n") + kController +
                                           "pushes:\n  - {body: chest, force: [100, 30, 0], "
