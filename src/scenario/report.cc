@@ -55,6 +55,12 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
     out.push_back(AtMost("final_joint_error_max", result.final_joint_error,
                          *expect.final_joint_error_max));
   }
+  if (expect.fidelity_max) {
+    // no comparison made (no controlled step) fails: there is nothing to vouch for
+    const double fidelity = result.fidelity_overall;
+    out.push_back({"fidelity_max", fidelity, *expect.fidelity_max,
+                   fidelity >= 0 && fidelity <= *expect.fidelity_max});
+  }
   if (expect.switches_min) {
     const int made = static_cast<int>(result.switches.size());
     out.push_back({"switches_min", static_cast<double>(made),

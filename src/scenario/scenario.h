@@ -72,6 +72,8 @@ struct Expectations {
   std::optional<double> fall_time_min;  // s: a fall, if any, comes no earlier than this
   std::optional<double> final_com_error_max;    // m: com at the end from the last nominal's
   std::optional<double> final_joint_error_max;  // rad: largest |θ ⊖ θ_ref| of a hinge, at the end
+  // the fidelity's overall normalised rms of q_full − q_reduced (summary.json) ≤ this
+  std::optional<double> fidelity_max;
   std::optional<int> switches_min;      // controller switches made, in order
   // m: bodies that must end at least this far forward (+x) of where they started
   std::vector<std::pair<std::string, double>> forward_min;

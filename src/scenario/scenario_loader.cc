@@ -233,6 +233,7 @@ Expectations ReadExpectations(const YAML::Node& node, const std::string& file) {
   optional("fall_time_min", &expect.fall_time_min);
   optional("final_com_error_max", &expect.final_com_error_max);
   optional("final_joint_error_max", &expect.final_joint_error_max);
+  optional("fidelity_max", &expect.fidelity_max);
   if (r.Has("switches_min")) {
     int switches = 0;
     r.ReadInt("switches_min", &switches);

@@ -1,0 +1,45 @@
+#include "scenario/report.h"
+
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "scenario/scenario.h"
+#include "scenario/simulation.h"
+
+namespace hbal {
+namespace {
+
+// the fidelity_max expectation on a run whose overall fidelity is `fidelity`
+ExpectationResult FidelityExpectation(double fidelity, double limit) {
+  Scenario scenario;
+  scenario.expect.fidelity_max = limit;
+  RunResult result;
+  result.fidelity_overall = fidelity;
+  for (const ExpectationResult& e : EvaluateExpectations(scenario, result)) {
+    if (e.name == "fidelity_max") return e;
+  }
+  ADD_FAILURE() << "no fidelity_max expectation";
+  return {};
+}
+
+TEST(ReportTest, FidelityMaxComparesTheOverallFidelity) {
+  EXPECT_TRUE(FidelityExpectation(0.08, 0.15).passed);
+  EXPECT_EQ(FidelityExpectation(0.08, 0.15).value, 0.08);
+  EXPECT_EQ(FidelityExpectation(0.08, 0.15).limit, 0.15);
+  EXPECT_TRUE(FidelityExpectation(0.15, 0.15).passed);  // at most the limit
+  EXPECT_FALSE(FidelityExpectation(0.16, 0.15).passed);
+  // −1: no controlled step was compared, so nothing vouches for the model
+  EXPECT_FALSE(FidelityExpectation(-1, 0.15).passed);
+}
+
+TEST(ReportTest, NoFidelityExpectationUnlessAsked) {
+  Scenario scenario;
+  RunResult result;
+  for (const ExpectationResult& e : EvaluateExpectations(scenario, result)) {
+    EXPECT_NE(e.name, "fidelity_max");
+  }
+}
+
+}  // namespace
+}  // namespace hbal
