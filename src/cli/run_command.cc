@@ -23,6 +23,12 @@ void PrintOutcome(const RunOutcome& outcome) {
               "realtime factor %.3f\n",
               r.solves, r.failed_solves, Median(r.timing.control_us), Median(r.timing.step_us),
               r.timing.wall_seconds > 0 ? r.simulated / r.timing.wall_seconds : 0.0);
+  const SolverCheckResult& c = r.solver_check;
+  if (!c.us.empty()) {
+    std::printf("  %s on %zu of them: %.0f us median, %d failed, objectives agree to %.1e\n",
+                c.solvers.size() == 1 ? c.solvers[0].c_str() : "the other backend", c.us.size(),
+                Median(c.us), c.failed, c.max_objective_difference);
+  }
   std::printf("  output in %s\n", outcome.out.c_str());
 }
 

@@ -188,6 +188,15 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
                     {"step_us_median", Median(t.step_us)},
                     {"wall_seconds", t.wall_seconds},
                     {"realtime_factor", t.wall_seconds > 0 ? result.simulated / t.wall_seconds : 0}};
+  const SolverCheckResult& c = result.solver_check;
+  json["solver_check"] = {{"every", scenario.solver_check},
+                          {"solvers", c.solvers},
+                          {"solves", c.us.size()},
+                          {"failed", c.failed},
+                          {"us_median", Median(c.us)},
+                          {"us_p99", Percentile(c.us, 0.99)},
+                          {"max_objective_difference", c.max_objective_difference},
+                          {"max_solution_difference", c.max_solution_difference}};
   WriteFileAtomically(path, json.dump(2) + "\n");
 }
 

@@ -102,6 +102,7 @@ struct Scenario {
   Expectations expect;
   RenderSpec render;
   double fall_height_fraction = 0.7;  // fell: pelvis below this fraction of its start height
+  double solver_check = 0.1;  // s between problems solved again by the other qp backend, 0: off
 };
 
 // throws Error "FILE:LINE: message" for a broken file, an unknown key, a wrong type or an

@@ -344,6 +344,7 @@ Scenario LoadScenario(const std::string& path) {
   if (r.Has("expect")) scenario.expect = ReadExpectations(r.Get("expect"), path);
   if (r.Has("render")) scenario.render = ReadRender(r.Get("render"), path);
   r.ReadPositive("fall_height_fraction", &scenario.fall_height_fraction);
+  r.ReadNonNegative("solver_check", &scenario.solver_check);
   if (scenario.fall_height_fraction >= 1) {
     r.Fail(r.Get("fall_height_fraction"), "'fall_height_fraction' must be below 1");
   }

@@ -21,6 +21,7 @@
 #include "scenario/controller_sequence.h"
 #include "scenario/measurements.h"
 #include "scenario/poses.h"
+#include "scenario/solver_check.h"
 
 namespace hbal {
 namespace {
@@ -163,6 +164,8 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   BalanceController* controller = &controllers[0];
   controller->Reset(d);
   for (BalanceController& c : controllers) c.set_qp_log(callbacks.qp_log);
+  SolverCheck solver_check(&MakeSolver, scenario.solver_check, dt);
+  std::vector<LoggedQp> check_log;  // the checked step's problem, without callbacks.qp_log
   const ReducedModel& first_model = controller->model();
   const ControllerSpec& first = scenario.controllers[0];
   ReducedSimulation reduced(first_model.A, first_model.B, controller->lqr(), dt,
@@ -201,18 +204,29 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     if (controlled) {
       controller->set_contact_weights(spec.parameters.w_c * sequence.weight_scale());
     }
+    const bool checked = controlled && solver_check.Due(step);
+    if (checked && !callbacks.qp_log) controller->set_qp_log(&check_log);
     ControlStep control = controlled ? controller->Step(d) : PassiveStep(m, d, model);
+    if (checked && !callbacks.qp_log) controller->set_qp_log(nullptr);
     mju_copy(d->ctrl, control.tau.data(), m->nu);
     std::vector<PushArrow> arrows = ApplyPushes(m, d, scenario.pushes, push_bodies, time);
     auto step2_start = std::chrono::steady_clock::now();
     mj_step2(m, d);
     result.timing.step_us.push_back(step1_us + MicrosecondsSince(step2_start));
     if (controlled) {
-      result.timing.control_us.push_back(control.total_us);
-      result.timing.qp_us.push_back(control.qp_us);
+      // a logged step also formulates the full qp: not timed
+      if (!checked) {
+        result.timing.control_us.push_back(control.total_us);
+        result.timing.qp_us.push_back(control.qp_us);
+      }
       ++result.solves;
     }
     wall_us += MicrosecondsSince(start);
+    if (checked) {
+      const std::vector<LoggedQp>& log = callbacks.qp_log ? *callbacks.qp_log : check_log;
+      if (!log.empty()) solver_check.Check(spec.solver, log.back());
+      check_log.clear();
+    }
     // mujoco resets mjData when the accelerations blow up: the run ends there
     if (d->warning[mjWARN_BADQACC].number > 0) {
       if (!result.fell) {
@@ -348,6 +362,7 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     }
   }
   result.timing.wall_seconds = wall_us * 1e-6;
+  result.solver_check = solver_check.result();
   return result;
 }
 

@@ -15,11 +15,13 @@
 #include "scenario/controller_sequence.h"
 #include "scenario/measurements.h"
 #include "scenario/scenario.h"
+#include "scenario/solver_check.h"
 #include "scenario/trajectory.h"
 
 namespace hbal {
 
 struct RunTiming {
+  // of the controlled steps, except those logged for the solver check
   std::vector<double> control_us;  // whole controller step
   std::vector<double> qp_us;       // the torque optimisation alone
   std::vector<double> step_us;     // mj_step1 + mj_step2
@@ -52,6 +54,7 @@ struct RunResult {
   std::vector<std::pair<std::string, double>> final_fz;        // N, feet only, at the end
   Trajectory trajectory;
   RunTiming timing;
+  SolverCheckResult solver_check;  // every scenario.solver_check s (solver_check.h)
 };
 
 struct RunCallbacks {

@@ -116,6 +116,8 @@ INSTANTIATE_TEST_SUITE_P(
                    "'duration' must be positive", 3},
         BrokenCase{"duration_not_number", "duration: 0.01", "duration: long",
                    "'duration' must be a number", 3},
+        BrokenCase{"negative_solver_check", "duration: 0.01", "duration: 0.01\nsolver_check: -1",
+                   "'solver_check' must not be negative", 4},
         BrokenCase{"unknown_key", "initial_pose: upright", "initial_pose: upright\ngravity: 1",
                    "unknown key 'gravity'", 5},
         BrokenCase{"unknown_controller_key", "    order: 2", "    order: 2\n    gain: 3",
