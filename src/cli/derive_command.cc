@@ -87,7 +87,8 @@ void RunDerive(const DeriveArgs& args) {
   options.sampling.seed = args.seed;
   ReducedModel model = DeriveReducedModel(robot, qpos0, options);
   SaveReducedModel(model, args.output);
-  std::printf("wrote %s: k %d of rank %d, method %s, |G_sampled - G_analytic| / |G_analytic| %.3g\n",
+  std::printf("wrote %s: k %d of rank %d, method %s, "
+              "|G_sampled - G_analytic| / |G_analytic| %.3g\n",
               args.output.c_str(), model.k, model.rank, model.method.c_str(),
               model.G_relative_difference);
   if (!model.tau0_floor_can_hold) {

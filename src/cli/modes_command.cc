@@ -29,7 +29,8 @@ void RunModes(const ModesArgs& args) {
   for (int i = 0; i < model.k; ++i) {
     Eigen::Vector3d com = model.com_directions.col(i);
     Eigen::Vector3d unit = com.norm() > 0 ? Eigen::Vector3d(com.normalized()) : com;
-    std::printf("mode %d: sigma %.6g (inertia %.4g), com %.4f m per unit q along (%+.3f %+.3f %+.3f)\n",
+    std::printf("mode %d: sigma %.6g (inertia %.4g), com %.4f m per unit q "
+                "along (%+.3f %+.3f %+.3f)\n",
                 i + 1, model.Sigma[i], 1.0 / model.Sigma[i], com.norm(), unit.x(), unit.y(),
                 unit.z());
     Eigen::VectorXd column = model.U.col(i);

@@ -67,9 +67,9 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   kt_.leftCols(k).noalias() = m_actuated_ * b_scaled_.transpose();
   kt_.col(k) = terms.qacc_star;
 
-  // A θ̈ = c + A_f f with A = [M_b; J_C]: M_b θ̈ = J_p,bᵀ f − h_b (eq. 4), J_C θ̈ = −J̇_C θ̇ (eq. 6),
-  // every row scaled to |A_i| = 1. A Aᵀ = L Lᵀ makes Q₁ = AᵀL⁻ᵀ orthonormal with Aᵀ = Q₁Lᵀ, so
-  // ζ₁ = Q₁ᵀθ̈ = L⁻¹(c + A_f f); Q₁ is never formed
+  // A θ̈ = c + A_f f with A = [M_b; J_C]: M_b θ̈ = J_p,bᵀ f − h_b (eq. 4),
+  // J_C θ̈ = −J̇_C θ̇ (eq. 6), every row scaled to |A_i| = 1. A Aᵀ = L Lᵀ makes Q₁ = AᵀL⁻ᵀ
+  // orthonormal with Aᵀ = Q₁Lᵀ, so ζ₁ = Q₁ᵀθ̈ = L⁻¹(c + A_f f); Q₁ is never formed
   at_.resize(n, p);
   for (int j = 0; j < nb; ++j) at_.col(j) = dyn.M.row(base_row_[j]).transpose();
   at_.rightCols(m) = dyn.Jc.transpose();

@@ -168,7 +168,9 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
       if (event.to == static_cast<int>(i)) phase["start"] = Seconds(event.time + result.timestep);
       if (event.from == static_cast<int>(i)) phase["end"] = Seconds(event.time + result.timestep);
     }
-    if (!phase["start"].is_null() && phase["end"].is_null()) phase["end"] = Seconds(result.simulated);
+    if (!phase["start"].is_null() && phase["end"].is_null()) {
+      phase["end"] = Seconds(result.simulated);
+    }
     json["phases"].push_back(phase);
   }
   json["forward_motion"] = nlohmann::json::object();
@@ -187,7 +189,8 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
                     {"qp_solver", result.solver},
                     {"step_us_median", Median(t.step_us)},
                     {"wall_seconds", t.wall_seconds},
-                    {"realtime_factor", t.wall_seconds > 0 ? result.simulated / t.wall_seconds : 0}};
+                    {"realtime_factor",
+                     t.wall_seconds > 0 ? result.simulated / t.wall_seconds : 0}};
   const SolverCheckResult& c = result.solver_check;
   json["solver_check"] = {{"every", scenario.solver_check},
                           {"solvers", c.solvers},

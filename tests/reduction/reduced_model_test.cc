@@ -193,7 +193,8 @@ TEST(ReducedModelOtherRobotTest, DerivesForAnotherBiped) {
       <freejoint name="base"/>
       <geom type="box" size=".1 .15 .2" pos="0 0 .2" mass="20"/>
       <body name="lleg" pos="0 .1 0">
-        <joint name="lhip_y" axis="0 0 1"/><joint name="lhip_r" axis="1 0 0"/><joint name="lhip_p" axis="0 1 0"/>
+        <joint name="lhip_y" axis="0 0 1"/><joint name="lhip_r" axis="1 0 0"/>
+        <joint name="lhip_p" axis="0 1 0"/>
         <geom type="capsule" fromto="0 0 0 0 0 -.35" size=".04" mass="3"/>
         <body name="lshank" pos="0 0 -.35">
           <joint name="lknee" axis="0 1 0"/>
@@ -205,7 +206,8 @@ TEST(ReducedModelOtherRobotTest, DerivesForAnotherBiped) {
         </body>
       </body>
       <body name="rleg" pos="0 -.1 0">
-        <joint name="rhip_y" axis="0 0 1"/><joint name="rhip_r" axis="1 0 0"/><joint name="rhip_p" axis="0 1 0"/>
+        <joint name="rhip_y" axis="0 0 1"/><joint name="rhip_r" axis="1 0 0"/>
+        <joint name="rhip_p" axis="0 1 0"/>
         <geom type="capsule" fromto="0 0 0 0 0 -.35" size=".04" mass="3"/>
         <body name="rshank" pos="0 0 -.35">
           <joint name="rknee" axis="0 1 0"/>
