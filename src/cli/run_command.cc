@@ -43,6 +43,10 @@ void AddRunCommand(CLI::App& app, int* exit_code) {
   run->add_option("--out", request->out, "output folder (default renders/NAME)");
   run->add_flag("--no-render", *no_render, "skip snapshots, filmstrip and video");
   run->add_flag("--no-plots", *no_plots, "skip the plots");
+  run->add_option("--set", request->overrides,
+                  "KEY=VALUE: set a key of the scenario (a dot path: duration, "
+                  "pushes.0.force, controllers.0.w_c), VALUE in yaml; repeatable")
+      ->allow_extra_args(false);
   run->callback([request, no_render, no_plots, exit_code] {
     request->render = !*no_render;
     request->plots = !*no_plots;
@@ -60,11 +64,15 @@ void AddCheckCommand(CLI::App& app, int* exit_code) {
   check->add_option("scenarios", *files, "scenario YAML files")->required();
   check->add_option("--out-root", *out_root, "outputs go to OUT_ROOT/NAME (default renders)");
   check->add_flag("--render", *render, "also render snapshots and video");
-  check->callback([files, render, out_root, exit_code] {
+  auto overrides = std::make_shared<std::vector<std::string>>();
+  check->add_option("--set", *overrides, "KEY=VALUE, as for run, set in every scenario")
+      ->allow_extra_args(false);
+  check->callback([files, render, out_root, overrides, exit_code] {
     std::vector<RunOutcome> outcomes;
     for (const std::string& file : *files) {
       RunRequest request;
       request.scenario = file;
+      request.overrides = *overrides;
       request.render = *render;
       request.plots = false;
       request.progress = false;

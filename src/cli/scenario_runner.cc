@@ -72,7 +72,7 @@ void PlotModels(const Scenario& scenario, const RunResult& result, const std::st
 }  // namespace
 
 RunOutcome RunScenarioFile(const RunRequest& request) {
-  Scenario scenario = LoadScenario(request.scenario);
+  Scenario scenario = LoadScenario(request.scenario, request.overrides);
   RunOutcome outcome;
   outcome.name = scenario.name;
   outcome.out = request.out.empty() ? request.out_root + "/" + scenario.name : request.out;

@@ -13,6 +13,7 @@ namespace hbal {
 
 struct RunRequest {
   std::string scenario;  // yaml path
+  std::vector<std::string> overrides;  // --set KEY=VALUE, applied in order
   std::string out;       // output folder; OUT_ROOT/NAME when empty
   std::string out_root = "renders";
   bool render = true;    // snapshots, filmstrip and video

@@ -123,6 +123,7 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   nlohmann::json json;
   json["name"] = scenario.name;
   json["scenario"] = scenario.path;
+  json["overrides"] = scenario.overrides;
   json["passed"] = AllPassed(expectations);
   json["fell"] = result.fell;
   json["fall_time"] = result.fell ? nlohmann::json(result.fall_time) : nlohmann::json(nullptr);

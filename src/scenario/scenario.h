@@ -103,11 +103,13 @@ struct Scenario {
   RenderSpec render;
   double fall_height_fraction = 0.7;  // fell: pelvis below this fraction of its start height
   double solver_check = 0.1;  // s between problems solved again by the other qp backend, 0: off
+  std::vector<std::string> overrides;  // the --set KEY=VALUE applied to the file, in order
 };
 
 // throws Error "FILE:LINE: message" for a broken file, an unknown key, a wrong type or an
-// impossible value; names, poses and k are checked against the robot when it is run
-Scenario LoadScenario(const std::string& path);
+// impossible value; names, poses and k are checked against the robot when it is run.
+// overrides: "KEY=VALUE" set in the yaml before it is read (scenario_overrides.h), in order
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
 
 }  // namespace hbal
 

@@ -7,6 +7,7 @@
 
 #include "model/error.h"
 #include "scenario/scenario.h"
+#include "scenario/scenario_overrides.h"
 
 namespace hbal {
 namespace {
@@ -19,7 +20,9 @@ class MapReader {
     if (!node.IsMap()) Fail(node, what + " must be a map of keys");
   }
   [[noreturn]] void Fail(const YAML::Node& at, const std::string& message) const {
-    throw Error(file_ + ":" + std::to_string(at.Mark().line + 1) + ": " + message);
+    // a node set by --set has no place in the file
+    const int line = at.Mark().line + 1;
+    throw Error(file_ + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
   }
   int line() const { return node_.Mark().line + 1; }
   bool Has(const std::string& key) {
@@ -291,16 +294,8 @@ RenderSpec ReadRender(const YAML::Node& node, const std::string& file) {
   return render;
 }
 
-}  // namespace
-
-Scenario LoadScenario(const std::string& path) {
-  if (!std::filesystem::is_regular_file(path)) throw Error(path + ": cannot open file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
+// the scenario in root, read and checked
+Scenario ReadScenario(const YAML::Node& root, const std::string& path) {
   MapReader r(root, path, "a scenario");
   Scenario scenario;
   scenario.path = path;
@@ -350,6 +345,36 @@ Scenario LoadScenario(const std::string& path) {
   }
   r.RejectUnknownKeys();
   return scenario;
+}
+
+}  // namespace
+
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  if (!std::filesystem::is_regular_file(path)) throw Error(path + ": cannot open file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (overrides.empty()) return ReadScenario(root, path);
+  std::string given;
+  for (const std::string& assignment : overrides) {
+    try {
+      ApplyOverride(root, assignment);
+    } catch (const Error& e) {
+      throw Error(path + ": " + e.what());
+    }
+    given += (given.empty() ? "" : ", ") + assignment;
+  }
+  // a line number may point into the override's value: the message says which were given
+  try {
+    Scenario scenario = ReadScenario(root, path);
+    scenario.overrides = overrides;
+    return scenario;
+  } catch (const Error& e) {
+    throw Error(std::string(e.what()) + " (with --set " + given + ")");
+  }
 }
 
 }  // namespace hbal

@@ -33,7 +33,8 @@ double MicrosecondsSince(std::chrono::steady_clock::time_point start) {
 
 // errors found while running name the scenario line they come from
 [[noreturn]] void FailAt(const Scenario& scenario, int line, const std::string& message) {
-  throw Error(scenario.path + ":" + std::to_string(line) + ": " + message);
+  // line 0: a node set by --set, with no place in the file
+  throw Error(scenario.path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
 }
 
 std::unique_ptr<QpSolver> MakeSolver(const std::string& name) {

@@ -73,6 +73,22 @@ code=$?
 check "check exits 1 when an expectation fails" test $code -eq 1
 check "check's table names the failed expectation" grep -q "strict: q_max" "$tmp/check.log"
 
+# --set: the strict scenario passes with a looser bound, and summary.json says what was set
+"$hbal" run "$tmp/strict.yaml" --set expect.q_max=1 --set duration=0.2 --no-render --no-plots \
+  --out "$tmp/set" > "$tmp/set.log" 2>&1
+code=$?
+check "run --set exits 0 once the bound is loosened" test $code -eq 0
+check "run --set ran the overridden 0.2 s" python3 -c "
+import json, sys
+s = json.load(open('$tmp/set/summary.json'))
+sys.exit(not (s['duration'] == 0.2 and s['overrides'] == ['expect.q_max=1', 'duration=0.2']))"
+err=$("$hbal" run "$tmp/strict.yaml" --set expect.qmax=1 --out "$tmp/set_bad" 2>&1 >/dev/null)
+code=$?
+check "a misspelt --set key exits 1 with one line naming it ($err)" \
+  test $code -eq 1 -a "$(printf '%s\n' "$err" | grep -c .)" -eq 1 -a \
+  -n "$(grep -F "unknown key 'qmax'" <<<"$err")"
+check "a misspelt --set key leaves no output" test ! -e "$tmp/set_bad"
+
 # a broken scenario: one line, exit 1, no output folder
 printf 'name: broken\nrobot: %s/mjcf/humanoid.xml\nduration: -1\ncontrollers: []\n' "$repo" \
   > "$tmp/broken.yaml"

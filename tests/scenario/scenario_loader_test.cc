@@ -178,6 +178,64 @@ INSTANTIATE_TEST_SUITE_P(
                    "controllers 2 and 3 both lift and land", 11, true}),
     [](const ::testing::TestParamInfo<BrokenCase>& info) { return std::string(info.param.name); });
 
+TEST(ScenarioLoaderTest, OverridesAreSetInOrderBeforeReading) {
+  const std::string path = WriteScenario("overrides", kValid);
+  Scenario s = LoadScenario(path, {"duration=0.5", "pushes.0.force=[150, 0, 10]",
+                                   "controllers.0.w_c=1e-5", "duration=0.25",
+                                   "controllers.0.nominal_pose={from: upright, "
+                                   "com_shift: [0, 0.02, 0]}"});
+  EXPECT_EQ(s.duration, 0.25);  // the later one wins
+  ASSERT_EQ(s.pushes.size(), 1u);
+  EXPECT_EQ(s.pushes[0].force, Eigen::Vector3d(150, 0, 10));
+  EXPECT_EQ(s.controllers[0].parameters.w_c, 1e-5);
+  EXPECT_TRUE(s.controllers[0].nominal_pose.generated);
+  EXPECT_EQ(s.controllers[0].nominal_pose.spec.com_shift, Eigen::Vector3d(0, 0.02, 0));
+  EXPECT_EQ(s.overrides.size(), 5u);
+  // the file itself is untouched
+  EXPECT_EQ(LoadScenario(path).duration, 0.01);
+  EXPECT_TRUE(LoadScenario(path).overrides.empty());
+}
+
+struct BrokenOverride {
+  const char* name;
+  const char* assignment;
+  const char* message;  // a part of the one-line error
+};
+
+class BrokenOverrideTest : public ::testing::TestWithParam<BrokenOverride> {};
+
+TEST_P(BrokenOverrideTest, OneClearErrorNamingTheFileAndTheOverride) {
+  const BrokenOverride& c = GetParam();
+  const std::string path = WriteScenario(std::string("override_") + c.name, kValid);
+  std::string error;
+  try {
+    LoadScenario(path, {c.assignment});
+  } catch (const Error& e) {
+    error = e.what();
+  }
+  ASSERT_FALSE(error.empty()) << c.assignment;
+  EXPECT_EQ(error.rfind(path, 0), 0u) << error;
+  EXPECT_NE(error.find(c.message), std::string::npos) << error;
+  EXPECT_NE(error.find(c.assignment), std::string::npos) << error;
+  EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, BrokenOverrideTest,
+    ::testing::Values(
+        BrokenOverride{"no_equals", "duration", "expected KEY=VALUE"},
+        BrokenOverride{"no_key", "=3", "expected KEY=VALUE"},
+        BrokenOverride{"index_out_of_range", "pushes.3.force=[1, 0, 0]", "has 1 entries, no 3"},
+        BrokenOverride{"name_on_a_list", "pushes.first.force=[1, 0, 0]", "'first' is no index"},
+        BrokenOverride{"missing_step", "tuning.kp=3", "has no key 'tuning'"},
+        BrokenOverride{"into_a_value", "duration.x=3", "holds a value, not keys"},
+        BrokenOverride{"empty_step", "expect..upright=true", "an empty step"},
+        BrokenOverride{"not_yaml", "duration=[1", "the value is not yaml"},
+        BrokenOverride{"unknown_key", "controllers.0.gain=3", "unknown key 'gain'"},
+        BrokenOverride{"bad_value", "duration=-1", "'duration' must be positive"},
+        BrokenOverride{"nan_value", "duration=.nan", "must be finite"}),
+    [](const ::testing::TestParamInfo<BrokenOverride>& info) { return info.param.name; });
+
 TEST(ScenarioLoaderTest, MissingFileIsAnError) {
   EXPECT_NE(ErrorOf("/nonexistent/scenario.yaml", false).find("cannot open"), std::string::npos);
 }

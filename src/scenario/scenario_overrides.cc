@@ -1,0 +1,98 @@
+#include "scenario/scenario_overrides.h"
+
+#include <cctype>
+#include <vector>
+
+#include "model/error.h"
+
+namespace hbal {
+namespace {
+
+std::vector<std::string> Split(const std::string& key) {
+  std::vector<std::string> parts(1);
+  for (char c : key) {
+    if (c == '.') {
+      parts.emplace_back();
+    } else {
+      parts.back() += c;
+    }
+  }
+  return parts;
+}
+
+bool IsIndex(const std::string& part) {
+  if (part.empty() || part.size() > 6) return false;
+  for (char c : part) {
+    if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+  }
+  return true;
+}
+
+// a copy of n built node by node, so that it has no mark (no line in a file)
+YAML::Node Unmarked(const YAML::Node& n) {
+  switch (n.Type()) {
+    case YAML::NodeType::Scalar:
+      return YAML::Node(n.Scalar());
+    case YAML::NodeType::Sequence: {
+      YAML::Node out(YAML::NodeType::Sequence);
+      for (const YAML::Node& item : n) out.push_back(Unmarked(item));
+      return out;
+    }
+    case YAML::NodeType::Map: {
+      YAML::Node out(YAML::NodeType::Map);
+      for (const auto& entry : n) out[entry.first.Scalar()] = Unmarked(entry.second);
+      return out;
+    }
+    default:
+      return YAML::Node();
+  }
+}
+
+}  // namespace
+
+void ApplyOverride(YAML::Node root, const std::string& assignment) {
+  const std::string where = "--set " + assignment;
+  const size_t equals = assignment.find('=');
+  if (equals == std::string::npos || equals == 0) throw Error(where + ": expected KEY=VALUE");
+  const std::vector<std::string> parts = Split(assignment.substr(0, equals));
+  YAML::Node value;
+  try {
+    value = Unmarked(YAML::Load(assignment.substr(equals + 1)));
+  } catch (const YAML::Exception& e) {
+    throw Error(where + ": the value is not yaml: " + e.msg);
+  }
+  std::string path;
+  YAML::Node node = root;
+  for (size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    if (part.empty()) throw Error(where + ": an empty step in the key");
+    const bool last = i + 1 == parts.size();
+    const std::string here = path.empty() ? "the scenario" : "'" + path + "'";
+    path += (path.empty() ? "" : ".") + part;
+    if (node.IsSequence()) {
+      if (!IsIndex(part)) throw Error(where + ": " + here + " is a list: '" + part +
+                                      "' is no index");
+      const size_t index = std::stoul(part);
+      if (index >= node.size()) {
+        throw Error(where + ": " + here + " has " + std::to_string(node.size()) +
+                    " entries, no " + part);
+      }
+      if (last) {
+        node[index] = value;
+        return;
+      }
+      node.reset(node[index]);
+    } else if (node.IsMap()) {
+      if (last) {
+        node[part] = value;
+        return;
+      }
+      if (!node[part]) throw Error(where + ": " + here + " has no key '" + part + "'");
+      node.reset(node[part]);
+    } else {
+      throw Error(where + ": " + here + " holds a value, not keys");
+    }
+  }
+}
+
+}  // namespace hbal
