@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # how far left each paper controller moves the com: reruns com_left_k2 and com_left_k5 with the
-# target's com shift scaled (same ik, weights, gains and duration) and prints a markdown table:
-# falls, or the final com error, the right foot's smallest vertical force after 0.5 s and the
-# fidelity (overall normalised rms of q_full - q_reduced). usage:
+# target's com shift changed (hbal run --set; same ik, weights, gains and duration) and prints a
+# markdown table: falls, or the final com error, the right foot's smallest vertical force after
+# 0.5 s and the fidelity (overall normalised rms of q_full - q_reduced). usage:
 #   [HBAL=path/to/hbal] tools/com_sweep.sh [SHIFT ...]   (default 0.03 0.05 0.07 0.09 0.11 m)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,12 +17,11 @@ printf '| --- |'; for y in "${shifts[@]}"; do printf ' --- |'; done; printf '\n'
 for s in com_left_k2 com_left_k5; do
   printf '| %s |' "$s"
   for y in "${shifts[@]}"; do
-    yaml="$work/${s}_$y.yaml"
-    sed -e "s/com_shift: \[0, 0.11, 0\]/com_shift: [0, $y, 0]/" -e "s/^name: .*/name: ${s}_${y/./p}/" \
-        -e "s|robot: ../mjcf|robot: $PWD/mjcf|" "scenarios/$s.yaml" > "$yaml"
-    grep -q "com_shift: \[0, $y, 0\]" "$yaml" || { echo "$s.yaml: no com_shift to scale" >&2; exit 1; }
-    "$hbal" run "$yaml" --out "$work/${s}_$y" --no-render --no-plots > /dev/null 2>&1 || true
-    python3 - "$work/${s}_$y" <<'PY'
+    out="$work/${s}_$y"
+    "$hbal" run "scenarios/$s.yaml" \
+      --set "controllers.0.nominal_pose={from: upright, com_shift: [0, $y, 0]}" --out "$out" \
+      --no-render --no-plots > /dev/null 2>&1 || true
+    python3 - "$out" <<'PY'
 import csv, json, sys
 s = json.load(open(sys.argv[1] + "/summary.json"))
 if s["fell"]:

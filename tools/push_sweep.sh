@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # the largest push each paper controller survives: reruns the four push scenarios with the force
-# scaled (same timing, point, weights and gains) and prints a markdown table. usage:
-#   [HBAL=path/to/hbal] tools/push_sweep.sh [FORCE ...]   (default 100 125 150 175 200 N)
+# scaled (hbal run --set; same timing, point, weights and gains) and prints a markdown table.
+# usage: [HBAL=path/to/hbal] tools/push_sweep.sh [FORCE ...]   (default 100 125 150 175 200 N)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 hbal=${HBAL:-build/hbal}
@@ -15,11 +15,10 @@ printf '| --- |'; for f in "${forces[@]}"; do printf ' --- |'; done; printf '\n'
 for s in push_trunk_k2 push_trunk_k5 push_shoulder_k2 push_shoulder_k5; do
   printf '| %s |' "$s"
   for f in "${forces[@]}"; do
-    yaml="$work/${s}_$f.yaml"
-    sed -e "s/force: \[200, 0, 0\]/force: [$f, 0, 0]/" -e "s/^name: .*/name: ${s}_$f/" \
-        -e "s|robot: ../mjcf|robot: $PWD/mjcf|" "scenarios/$s.yaml" > "$yaml"
-    "$hbal" run "$yaml" --out "$work/${s}_$f" --no-render --no-plots > /dev/null 2>&1 || true
-    python3 - "$work/${s}_$f/summary.json" <<'PY'
+    out="$work/${s}_$f"
+    "$hbal" run "scenarios/$s.yaml" --set "pushes.0.force=[$f, 0, 0]" --out "$out" --no-render \
+      --no-plots > /dev/null 2>&1 || true
+    python3 - "$out/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 if s["fell"]:
