@@ -15,6 +15,7 @@ const RecordedPush& ShoulderPush() {
     auto* push = new RecordedPush;
     push->scenario = LoadScenario(SourcePath("scenarios/push_shoulder_k5.yaml"));
     push->scenario.duration = 0.3;
+    push->scenario.solver_check = 0;
     RunCallbacks callbacks;
     callbacks.qp_log = &push->qps;
     callbacks.on_step = [push](double, const mjModel* m, const mjData* d,

@@ -37,7 +37,8 @@ BENCHMARK(BM_MjStep)->Unit(benchmark::kMicrosecond);
 // with rendering, the snapshots, filmstrip and video of scenarios/push_shoulder_k5.yaml
 void BM_ShoulderPushRealtime(benchmark::State& state, bool render) {
   InstallMujocoErrorHandler();
-  const Scenario scenario = LoadScenario(SourcePath("scenarios/push_shoulder_k5.yaml"));
+  Scenario scenario = LoadScenario(SourcePath("scenarios/push_shoulder_k5.yaml"));
+  scenario.solver_check = 0;  // the run as it controls, without the other backend's cross-check
   const std::string folder =
       (std::filesystem::temp_directory_path() / "hbal_bench_render").string();
   double simulated = 0, wall = 0;
