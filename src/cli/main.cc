@@ -8,6 +8,7 @@
 #include "cli/info_command.h"
 #include "cli/modes_command.h"
 #include "cli/run_command.h"
+#include "cli/sweep_command.h"
 #include "model/error.h"
 
 int main(int argc, char** argv) {
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   hbal::AddRunCommand(app, &exit_code);
   hbal::AddCheckCommand(app, &exit_code);
+  hbal::AddSweepCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

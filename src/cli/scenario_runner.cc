@@ -75,7 +75,9 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   Scenario scenario = LoadScenario(request.scenario, request.overrides);
   RunOutcome outcome;
   outcome.name = scenario.name;
-  outcome.out = request.out.empty() ? request.out_root + "/" + scenario.name : request.out;
+  outcome.out = request.out.empty()
+                    ? request.out_root + "/" + scenario.name + request.out_suffix
+                    : request.out;
   std::error_code error;
   const bool existed = std::filesystem::exists(outcome.out);
   std::filesystem::create_directories(outcome.out, error);

@@ -16,6 +16,7 @@ struct RunRequest {
   std::vector<std::string> overrides;  // --set KEY=VALUE, applied in order
   std::string out;       // output folder; OUT_ROOT/NAME when empty
   std::string out_root = "renders";
+  std::string out_suffix;  // appended to OUT_ROOT/NAME (hbal sweep: _sweep/VALUE)
   bool render = true;    // snapshots, filmstrip and video
   bool plots = true;
   bool progress = true;  // progress bar or lines on stderr

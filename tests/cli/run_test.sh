@@ -89,6 +89,22 @@ check "a misspelt --set key exits 1 with one line naming it ($err)" \
   -n "$(grep -F "unknown key 'qmax'" <<<"$err")"
 check "a misspelt --set key leaves no output" test ! -e "$tmp/set_bad"
 
+# hbal sweep: one run per value, in order, each in its own folder; exit 0 though one fails
+"$hbal" sweep "$tmp/strict.yaml" 'expect.q_max={}' 1 1e-9 --set duration=0.1 \
+  --out-root "$tmp/sweep" > "$tmp/sweep.log" 2>&1
+code=$?
+check "sweep exits 0 when every run ran" test $code -eq 0
+check "sweep's first row is 1, passed" grep -Eq '^1 +passed' "$tmp/sweep.log"
+check "sweep's second row is 1e-9, failed" grep -Eq '^1e-9 +FAILED' "$tmp/sweep.log"
+check "sweep wrote a folder per value" test -s "$tmp/sweep/strict_sweep/1/summary.json" -a \
+  -s "$tmp/sweep/strict_sweep/1e-9/summary.json"
+err=$("$hbal" sweep "$tmp/strict.yaml" 'expect.q_max=1' 1 2 --out-root "$tmp/sweep_bad" \
+  2>&1 >/dev/null)
+code=$?
+check "sweep without {} exits 1 with one line ($err)" \
+  test $code -eq 1 -a "$(printf '%s\n' "$err" | grep -c .)" -eq 1 -a -n "$(grep -F "{}" <<<"$err")"
+check "sweep without {} runs nothing" test ! -e "$tmp/sweep_bad"
+
 # a broken scenario: one line, exit 1, no output folder
 printf 'name: broken\nrobot: %s/mjcf/humanoid.xml\nduration: -1\ncontrollers: []\n' "$repo" \
   > "$tmp/broken.yaml"

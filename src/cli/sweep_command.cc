@@ -1,0 +1,98 @@
+#include "cli/sweep_command.h"
+
+#include <cctype>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+#include "cli/scenario_runner.h"
+#include "model/error.h"
+#include "scenario/report.h"
+
+namespace hbal {
+namespace {
+
+struct SweepRequest {
+  std::string scenario;
+  std::string assignment;  // KEY=TEMPLATE
+  std::vector<std::string> values;
+  std::vector<std::string> overrides;  // --set, applied before the swept one
+  std::string out_root = "renders";
+};
+
+// a value as a folder name: letters, digits, '.', '-' kept, the rest '_'
+std::string FolderName(const std::string& value) {
+  std::string out;
+  for (char c : value) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-';
+    out += keep ? c : '_';
+  }
+  return out.empty() ? "_" : out;
+}
+
+}  // namespace
+
+std::string FillTemplate(const std::string& assignment, const std::string& value) {
+  const size_t equals = assignment.find('=');
+  if (equals == std::string::npos || assignment.find("{}", equals) == std::string::npos) {
+    throw Error("sweep: '" + assignment + "' must be KEY=VALUE with {} where the value goes");
+  }
+  std::string filled = assignment;
+  for (size_t at = filled.find("{}", equals); at != std::string::npos;
+       at = filled.find("{}", at + value.size())) {
+    filled.replace(at, 2, value);
+  }
+  return filled;
+}
+
+void AddSweepCommand(CLI::App& app, int* exit_code) {
+  auto request = std::make_shared<SweepRequest>();
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "rerun a scenario with one key set to each value and print a table");
+  sweep->add_option("scenario", request->scenario, "scenario YAML file")->required();
+  sweep->add_option("assignment", request->assignment,
+                    "KEY=TEMPLATE, {} standing for each value, e.g. "
+                    "'pushes.0.force=[{}, 0, 0]'")
+      ->required();
+  sweep->add_option("values", request->values, "the values, in order")->required();
+  sweep->add_option("--set", request->overrides, "KEY=VALUE set in every run first, as for run")
+      ->allow_extra_args(false);
+  sweep->add_option("--out-root", request->out_root,
+                    "run i goes to OUT_ROOT/NAME_sweep/VALUE (default renders)");
+  sweep->callback([request, exit_code] {
+    // every assignment is checked before the first run
+    std::vector<std::string> filled;
+    for (const std::string& value : request->values) {
+      filled.push_back(FillTemplate(request->assignment, value));
+    }
+    std::printf("%-16s %-7s %-5s %8s %9s %9s %8s %9s %8s %7s\n", "value", "result", "fell",
+                "fall_s", "q_max", "final_q", "tilt", "com_err", "fidelity", "failed");
+    for (size_t i = 0; i < filled.size(); ++i) {
+      RunRequest run;
+      run.scenario = request->scenario;
+      run.overrides = request->overrides;
+      run.overrides.push_back(filled[i]);
+      run.render = false;
+      run.plots = false;
+      run.progress = false;
+      run.out_root = request->out_root;
+      // the folder is named after the scenario, which the run reads: resolved there
+      run.out_suffix = "_sweep/" + FolderName(request->values[i]);
+      const RunOutcome o = RunScenarioFile(run);
+      const RunResult& r = o.result;
+      char fall[16] = "-", fidelity[16] = "-";  // no fall; no reduced motion to compare with
+      if (r.fell) std::snprintf(fall, sizeof(fall), "%.3f", r.fall_time);
+      if (r.fidelity_overall >= 0) {
+        std::snprintf(fidelity, sizeof(fidelity), "%.3f", r.fidelity_overall);
+      }
+      std::printf("%-16s %-7s %-5s %8s %9.4g %9.4g %8.4f %9.4g %8s %7d\n",
+                  request->values[i].c_str(), o.passed ? "passed" : "FAILED",
+                  r.fell ? "yes" : "no", fall, r.q_max, r.final_q, r.foot_tilt_max,
+                  r.final_com_error, fidelity, r.failed_solves);
+      std::fflush(stdout);
+    }
+    *exit_code = 0;
+  });
+}
+
+}  // namespace hbal

@@ -1,0 +1,19 @@
+// hbal sweep: one scenario rerun with one key set to each of several values, as a table.
+#ifndef HBAL_CLI_SWEEP_COMMAND_H_
+#define HBAL_CLI_SWEEP_COMMAND_H_
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+namespace hbal {
+
+// KEY=TEMPLATE with each {} in TEMPLATE replaced by value; throws Error without a {}
+std::string FillTemplate(const std::string& assignment, const std::string& value);
+
+// the exit code goes to *exit_code: 0 when every run ran (their expectations are in the table)
+void AddSweepCommand(CLI::App& app, int* exit_code);
+
+}  // namespace hbal
+
+#endif  // HBAL_CLI_SWEEP_COMMAND_H_
