@@ -9,7 +9,6 @@ namespace hbal {
 
 SolverCheck::SolverCheck(SolverFactory factory, double every, double timestep)
     : factory_(factory),
-      every_(every),
       period_(every > 0 ? std::max(1L, std::lround(every / timestep)) : 0) {}
 
 bool SolverCheck::Due(long step) const { return period_ > 0 && step % period_ == 0; }

@@ -35,12 +35,10 @@ class SolverCheck {
   // problem the controller did not solve is skipped
   void Check(const std::string& solver, const LoggedQp& logged);
 
-  double every() const { return every_; }
   const SolverCheckResult& result() const { return result_; }
 
  private:
   SolverFactory factory_;
-  double every_;
   long period_;  // steps between checks, 0 = never
   std::map<std::string, std::unique_ptr<QpSolver>> checkers_;
   SolverCheckResult result_;
