@@ -29,6 +29,19 @@ void PrintOutcome(const RunOutcome& outcome) {
                 c.solvers.size() == 1 ? c.solvers[0].c_str() : "the other backend", c.us.size(),
                 Median(c.us), c.failed, c.max_objective_difference);
   }
+  // the unmodelled joint-limit forces, the first few in the order they were reached
+  std::string limits = r.joint_limits.empty() ? " none" : "";
+  for (size_t i = 0; i < r.joint_limits.size() && i < 4; ++i) {
+    const JointLimitEvent& e = r.joint_limits[i];
+    char text[128];
+    std::snprintf(text, sizeof(text), "%s %s from %.3f s (%.3f s, %.0f N·m)", i ? "," : "",
+                  e.joint.c_str(), e.first_time, e.seconds, e.max_torque);
+    limits += text;
+  }
+  if (r.joint_limits.size() > 4) {
+    limits += ", " + std::to_string(r.joint_limits.size() - 4) + " more";
+  }
+  std::printf("  joint limits reached while controlled:%s\n", limits.c_str());
   std::printf("  output in %s\n", outcome.out.c_str());
 }
 

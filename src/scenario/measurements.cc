@@ -1,5 +1,6 @@
 #include "scenario/measurements.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -31,6 +32,23 @@ FootForces MeasureFootForces(const mjModel* m, const mjData* d, const std::vecto
                                        : Eigen::Vector2d::Constant(std::nan("")));
   }
   return out;
+}
+
+void RecordJointLimits(const mjModel* m, const mjData* d, double time, double dt,
+                       std::vector<JointLimitEvent>* events) {
+  for (int i = 0; i < d->nefc; ++i) {
+    if (d->efc_type[i] != mjCNSTR_LIMIT_JOINT) continue;
+    const char* name = mj_id2name(m, mjOBJ_JOINT, d->efc_id[i]);
+    const std::string joint = name ? name : "joint " + std::to_string(d->efc_id[i]);
+    auto it = std::find_if(events->begin(), events->end(),
+                           [&](const JointLimitEvent& e) { return e.joint == joint; });
+    if (it == events->end()) {
+      events->push_back({joint, time, 0, 0});
+      it = events->end() - 1;
+    }
+    it->seconds += dt;
+    it->max_torque = std::max(it->max_torque, std::abs(d->efc_force[i]));
+  }
 }
 
 std::string FallReason(const mjModel* m, const mjData* d, const std::set<int>& feet,

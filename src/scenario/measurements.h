@@ -28,6 +28,20 @@ struct FootForces {
 };
 FootForces MeasureFootForces(const mjModel* m, const mjData* d, const std::vector<int>& bodies);
 
+// a joint that reached an end of its range while the controller ran: mujoco's joint-limit
+// constraint then acts on it, a force the torque optimisation does not model
+struct JointLimitEvent {
+  std::string joint;
+  double first_time = 0;  // s
+  double seconds = 0;     // s at the limit, in all
+  double max_torque = 0;  // n·m, the largest torque the limit applied
+};
+
+// adds the joint-limit constraints active in d (after mj_step2 of the state at `time`) to
+// `events`, one per joint in the order they are first reached
+void RecordJointLimits(const mjModel* m, const mjData* d, double time, double dt,
+                       std::vector<JointLimitEvent>* events);
+
 // why the robot fell, or empty: a body other than the feet touches the floor, or the root body
 // is below `minimum_height`
 std::string FallReason(const mjModel* m, const mjData* d, const std::set<int>& feet,

@@ -178,6 +178,13 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   for (const auto& [body, moved] : result.forward_motion) json["forward_motion"][body] = moved;
   json["final_fz"] = nlohmann::json::object();
   for (const auto& [body, fz] : result.final_fz) json["final_fz"][body] = fz;
+  json["joint_limits"] = nlohmann::json::array();
+  for (const JointLimitEvent& e : result.joint_limits) {
+    json["joint_limits"].push_back({{"joint", e.joint},
+                                    {"first_time", Seconds(e.first_time)},
+                                    {"seconds", Seconds(e.seconds)},
+                                    {"max_torque", e.max_torque}});
+  }
   json["solves"] = result.solves;
   json["failed_solves"] = result.failed_solves;
   json["models"] = nlohmann::json::array();

@@ -193,8 +193,11 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   double wall_us = 0;
   FootForces forces;
 
+  const std::vector<int> hinges = HingeJoints(m);
+  std::vector<double> theta(hinges.size());
   for (long step = 0; step < steps; ++step) {
     const double time = d->time;
+    for (size_t j = 0; j < hinges.size(); ++j) theta[j] = d->qpos[m->jnt_qposadr[hinges[j]]];
     const ReducedModel& model = controller->model();
     const ControllerSpec& spec = scenario.controllers[active];
     auto start = std::chrono::steady_clock::now();
@@ -223,6 +226,7 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
       ++result.solves;
     }
     wall_us += MicrosecondsSince(start);
+    if (controlled) RecordJointLimits(m, d, time, dt, &result.joint_limits);
     if (checked) {
       const std::vector<LoggedQp>& log = callbacks.qp_log ? *callbacks.qp_log : check_log;
       if (!log.empty()) solver_check.Check(spec.solver, log.back());
@@ -287,6 +291,7 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     for (const PushArrow& arrow : arrows) push_total += arrow.force;
     row.insert(row.end(), push_total.data(), push_total.data() + 3);
     row.push_back(controlled ? static_cast<double>(control.status) : -1.0);  // -1: off
+    row.insert(row.end(), theta.begin(), theta.end());
     row.insert(row.end(), control.tau.begin(), control.tau.end());
     trajectory.rows.push_back(std::move(row));
 

@@ -49,6 +49,7 @@ struct RunResult {
   std::string solver;  // the torque optimisation backend
   std::vector<ReducedModel> models;  // one per controller
   std::vector<SwitchEvent> switches;  // in order
+  std::vector<JointLimitEvent> joint_limits;  // reached while controlled, in order
   // per foot (every controller's contact bodies) and per body named in expect.forward_min
   std::vector<std::pair<std::string, double>> forward_motion;  // m, +x from start to end
   std::vector<std::pair<std::string, double>> final_fz;        // N, feet only, at the end

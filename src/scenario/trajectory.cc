@@ -12,7 +12,7 @@ int Trajectory::Column(const std::string& name) const {
 
 // reduced quantities for k modes (NaN beyond a controller's own k), the base, the com, each
 // foot's force, centre of pressure and position, the qp's expected force and centre of pressure,
-// the pushes, torques
+// the pushes, the joint angles, torques
 std::vector<std::string> TrajectoryColumns(const Robot& robot, int k,
                                            const std::vector<int>& foot_list) {
   const mjModel* m = robot.model();
@@ -33,10 +33,21 @@ std::vector<std::string> TrajectoryColumns(const Robot& robot, int k,
   for (const char* column : {"push_x", "push_y", "push_z", "qp_status"}) {
     columns.push_back(column);
   }
+  for (int j : HingeJoints(m)) {
+    columns.push_back(std::string("theta_") + mj_id2name(m, mjOBJ_JOINT, j));
+  }
   for (int i = 0; i < m->nu; ++i) {
     columns.push_back(std::string("tau_") + mj_id2name(m, mjOBJ_ACTUATOR, i));
   }
   return columns;
+}
+
+std::vector<int> HingeJoints(const mjModel* m) {
+  std::vector<int> joints;
+  for (int j = 0; j < m->njnt; ++j) {
+    if (m->jnt_type[j] == mjJNT_HINGE || m->jnt_type[j] == mjJNT_SLIDE) joints.push_back(j);
+  }
+  return joints;
 }
 
 void AppendPadded(std::vector<double>* row, const Eigen::VectorXd& v, int k) {

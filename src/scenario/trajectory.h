@@ -21,6 +21,9 @@ struct Trajectory {
 std::vector<std::string> TrajectoryColumns(const Robot& robot, int k,
                                            const std::vector<int>& foot_list);
 
+// the hinge and slide joints, in model order: a `theta_<name>` column each
+std::vector<int> HingeJoints(const mjModel* m);
+
 // v padded with NaN to k entries
 void AppendPadded(std::vector<double>* row, const Eigen::VectorXd& v, int k);
 

@@ -32,13 +32,15 @@ out=$tmp/out
 for f in summary.json trajectory.csv q.png forces.png filmstrip.png video.mp4; do
   check "run writes $f" test -s "$out/$f"
 done
+check "run says no joint reached its range" \
+  grep -q "joint limits reached while controlled: none" "$tmp/run.log"
 check "no temporary files are left" test -z "$(find "$out" -name '*.tmp*')"
 check "four snapshots at 0.0, 0.1, 0.2, 0.3 s" test "$(ls "$out/snapshots" | wc -l)" -eq 4
 python3 - "$out/summary.json" "$out/trajectory.csv" <<'PY' || fail=1
 import csv, json, sys
 s = json.load(open(sys.argv[1]))
 ok = True
-for key in ["name", "passed", "fell", "duration", "expectations", "timing"]:
+for key in ["name", "passed", "fell", "duration", "expectations", "timing", "joint_limits"]:
     if key not in s:
         print("FAIL summary.json lacks", key); ok = False
 for key in ["control_us_median", "step_us_median", "realtime_factor"]:
@@ -48,7 +50,8 @@ if s["passed"] is not True or s["expectations"][0]["name"] != "upright":
     print("FAIL summary verdict", s["passed"], s["expectations"]); ok = False
 rows = list(csv.reader(open(sys.argv[2])))
 header = rows[0]
-for column in ["time", "q1", "q2", "base_x", "com_z", "fz_left_foot", "fz_right_foot", "tau_left_knee"]:
+for column in ["time", "q1", "q2", "base_x", "com_z", "fz_left_foot", "fz_right_foot",
+               "theta_left_knee", "tau_left_knee"]:
     if column not in header:
         print("FAIL trajectory.csv lacks", column); ok = False
 if len(rows) != 1 + 400:
@@ -57,6 +60,9 @@ if len(rows) != 1 + 400:
 fz = float(rows[1][header.index("fz_left_foot")]) + float(rows[1][header.index("fz_right_foot")])
 if abs(fz - 588.6) > 0.02 * 588.6:
     print("FAIL vertical force", fz); ok = False
+# a 100 N push takes no joint to its range
+if s["joint_limits"] != []:
+    print("FAIL joint limits reached", s["joint_limits"]); ok = False
 print("ok   summary.json and trajectory.csv" if ok else "FAIL summary.json or trajectory.csv")
 sys.exit(0 if ok else 1)
 PY

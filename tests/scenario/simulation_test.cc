@@ -114,6 +114,63 @@ TEST(SimulationTest, AHardPushIsAFallAndTheRunGoesOnPassively) {
   EXPECT_TRUE(e[0].passed);  // it was expected to fall
 }
 
+TEST(SimulationTest, JointLimitsAreTheStepsWhereAJointIsOutsideItsRange) {
+  // the paper's shoulder push: by 0.26 s it twists the waist to its 0.8 rad yaw limit. the
+  // record of mujoco's joint-limit constraints and the theta_ columns are independent paths
+  Scenario s = MakeScenario("limits", std::string("duration: 0.4\n") + kController +
+                                          "pushes:\n  - {body: chest, force: [200, 0, 0], "
+                                          "start: 0.1, end: 0.2, point: [0, -0.17, 0.325]}\n");
+  RunResult r = RunScenario(s);
+  ASSERT_FALSE(r.fell);
+  ASSERT_FALSE(r.joint_limits.empty());
+  Robot robot = Robot::Load(testing::HumanoidPath());
+  const mjModel* m = robot.model();
+  const Trajectory& t = r.trajectory;
+  const double dt = m->opt.timestep;
+  for (const JointLimitEvent& e : r.joint_limits) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, e.joint.c_str());
+    ASSERT_GE(j, 0) << e.joint;
+    const int column = t.Column("theta_" + e.joint);
+    ASSERT_GE(column, 0) << e.joint;
+    const double low = m->jnt_range[2 * j], high = m->jnt_range[2 * j + 1];
+    // mujoco adds a limit row when the joint is past an end (margin 0): exactly the rows where
+    // theta is outside [low, high], no tolerance
+    double first = -1, seconds = 0;
+    for (const auto& row : t.rows) {
+      if (row[column] < low || row[column] > high) {
+        if (first < 0) first = row[t.Column("time")];
+        seconds += dt;
+      }
+    }
+    EXPECT_NEAR(e.first_time, first, 1e-9) << e.joint;
+    EXPECT_NEAR(e.seconds, seconds, 1e-9) << e.joint;
+    EXPECT_GT(e.max_torque, 0) << e.joint;
+  }
+  // and no joint outside its range is missing from the record
+  for (int j = 1; j < m->njnt; ++j) {
+    const int column = t.Column(std::string("theta_") + mj_id2name(m, mjOBJ_JOINT, j));
+    ASSERT_GE(column, 0);
+    const double low = m->jnt_range[2 * j], high = m->jnt_range[2 * j + 1];
+    bool outside = false;
+    for (const auto& row : t.rows) outside = outside || row[column] < low || row[column] > high;
+    bool recorded = false;
+    for (const JointLimitEvent& e : r.joint_limits) {
+      recorded = recorded || e.joint == mj_id2name(m, mjOBJ_JOINT, j);
+    }
+    EXPECT_EQ(outside, recorded) << mj_id2name(m, mjOBJ_JOINT, j);
+  }
+  // the push twists the upper body: the waist reaches its yaw limit while the push acts or
+  // just after (measured 0.252 s with k = 2, 0.259 s with k = 5)
+  EXPECT_EQ(r.joint_limits[0].joint, "waist_yaw");
+  EXPECT_GT(r.joint_limits[0].first_time, 0.2);
+  EXPECT_LT(r.joint_limits[0].first_time, 0.3);
+  // the first row's angles are the starting pose's
+  const int key = mj_name2id(m, mjOBJ_KEY, "upright");
+  const int knee = mj_name2id(m, mjOBJ_JOINT, "left_knee");
+  EXPECT_EQ(t.rows[0][t.Column("theta_left_knee")],
+            m->key_qpos[key * m->nq + m->jnt_qposadr[knee]]);
+}
+
 TEST(SimulationTest, ControllersSwitchInOrderAndTheNextStartsFromTheMeasuredState) {
   Scenario s = MakeScenario("two", R"(duration: 0.05
 initial_pose: upright
