@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""plots of one hbal run: reads DIR/trajectory.csv, writes DIR/q.png, DIR/forces.png, DIR/com.png."""
+"""plots of one hbal run: reads DIR/trajectory.csv (and DIR/summary.json), writes DIR/q.png,
+DIR/q_fidelity.png, DIR/forces.png, DIR/com.png, DIR/joints.png."""
 import csv
 import json
 import os
@@ -45,11 +46,13 @@ def shade_pushes(ax, t, table):
             start = None
 
 
-def mark_fall(ax, out):
+def summary_of(out):
     path = os.path.join(out, "summary.json")
-    if not os.path.exists(path):
-        return
-    summary = json.load(open(path))
+    return json.load(open(path)) if os.path.exists(path) else {}
+
+
+def mark_fall(ax, out):
+    summary = summary_of(out)
     if summary.get("fell"):
         ax.axvline(summary["fall_time"], color="k", linestyle="--", linewidth=1)
         ax.text(summary["fall_time"], 0.02, " fell", transform=ax.get_xaxis_transform())
@@ -115,6 +118,41 @@ def main(out):
         ax.grid(alpha=0.3)
     fig.tight_layout()
     save(fig, os.path.join(out, "com.png"))
+
+    # while controlled: the joints that moved most from where they started, and where one
+    # reached an end of its range (mujoco's limit then acts, which the qp does not plan for)
+    hinges = [c for c in table if c.startswith("theta_")]
+    if hinges:
+        summary = summary_of(out)
+        end = len(t)
+        if summary.get("fell"):
+            end = next((i for i, x in enumerate(t) if x >= summary["fall_time"]), len(t))
+        end = max(end, 1)
+        tc = t[:end]
+
+        def moved(name):
+            return max(abs(v - table[name][0]) for v in table[name][:end])
+        shown = sorted(hinges, key=moved, reverse=True)[:8]
+        limits = {e["joint"]: e["first_time"] for e in summary.get("joint_limits", [])}
+        fig, ax = plt.subplots(figsize=(7, 4))
+        shade_pushes(ax, tc, table)
+        for name in shown:
+            joint = name[len("theta_"):]
+            start = table[name][0]
+            line, = ax.plot(tc, [v - start for v in table[name][:end]], label=joint)
+            if joint in limits:
+                i = min(range(end), key=lambda j: abs(t[j] - limits[joint]))
+                ax.plot(t[i], table[name][i] - start, "x", color=line.get_color(), markersize=9,
+                        markeredgewidth=2)
+        ax.set_xlabel("time (s)")
+        ax.set_ylabel("θ − θ(0) (rad)")
+        ax.set_title(os.path.basename(os.path.normpath(out)) +
+                     ": the joints that moved most while controlled (x: reached its range)",
+                     fontsize=9)
+        ax.legend(ncol=4, fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.15))
+        ax.grid(alpha=0.3)
+        fig.tight_layout()
+        save(fig, os.path.join(out, "joints.png"))
 
 
 if __name__ == "__main__":

@@ -29,7 +29,7 @@ YAML
 code=$?
 check "run exits 0 when every expectation passes" test $code -eq 0
 out=$tmp/out
-for f in summary.json trajectory.csv q.png forces.png filmstrip.png video.mp4; do
+for f in summary.json trajectory.csv q.png forces.png joints.png filmstrip.png video.mp4; do
   check "run writes $f" test -s "$out/$f"
 done
 check "run says no joint reached its range" \
