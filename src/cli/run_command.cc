@@ -42,6 +42,8 @@ void PrintOutcome(const RunOutcome& outcome) {
     limits += ", " + std::to_string(r.joint_limits.size() - 4) + " more";
   }
   std::printf("  joint limits reached while controlled:%s\n", limits.c_str());
+  std::printf("  largest torque while controlled: %.1f N·m at %s, %.3f s\n", r.torque_max,
+              r.torque_max_actuator.c_str(), r.torque_max_time);
   std::printf("  output in %s\n", outcome.out.c_str());
 }
 

@@ -34,6 +34,11 @@ void ThrowMujocoError(const char* message) {
 
 }  // namespace
 
+std::string ObjectName(const mjModel* m, mjtObj type, int id, const std::string& fallback) {
+  const char* name = mj_id2name(m, type, id);
+  return name ? name : fallback + std::to_string(id);
+}
+
 // warnings reach the caller through mjData.warning; mujoco would print them to stdout
 static void IgnoreMujocoWarning(const char*) {}
 
@@ -73,14 +78,12 @@ std::vector<std::string> Robot::BodyNames() const {
 }
 
 std::string Robot::BodyName(int id) const {
-  const char* name = mj_id2name(model_.get(), mjOBJ_BODY, id);
-  return name ? name : "body" + std::to_string(id);
+  return ObjectName(model_.get(), mjOBJ_BODY, id, "body");
 }
 
 std::string Robot::DofName(int dof) const {
   int joint = model_->dof_jntid[dof];
-  const char* name = mj_id2name(model_.get(), mjOBJ_JOINT, joint);
-  std::string joint_name = name ? name : "joint" + std::to_string(joint);
+  const std::string joint_name = ObjectName(model_.get(), mjOBJ_JOINT, joint, "joint");
   int first = model_->jnt_dofadr[joint];
   int count = 1;
   if (model_->jnt_type[joint] == mjJNT_FREE) count = 6;

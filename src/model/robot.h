@@ -20,6 +20,9 @@ struct MjDataDeleter {
 using MjModelPtr = std::unique_ptr<mjModel, MjModelDeleter>;
 using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 
+// an object's name in the model, or `fallback` and its id when it has none ("joint12")
+std::string ObjectName(const mjModel* m, mjtObj type, int id, const std::string& fallback);
+
 class Robot {
  public:
   // loads an mjcf file; throws Error with mujoco's parser message (file and line)

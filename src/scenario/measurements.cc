@@ -5,6 +5,8 @@
 
 #include <Eigen/Geometry>
 
+#include "model/robot.h"
+
 namespace hbal {
 
 FootForces MeasureFootForces(const mjModel* m, const mjData* d, const std::vector<int>& bodies) {
@@ -38,8 +40,7 @@ void RecordJointLimits(const mjModel* m, const mjData* d, double time, double dt
                        std::vector<JointLimitEvent>* events) {
   for (int i = 0; i < d->nefc; ++i) {
     if (d->efc_type[i] != mjCNSTR_LIMIT_JOINT) continue;
-    const char* name = mj_id2name(m, mjOBJ_JOINT, d->efc_id[i]);
-    const std::string joint = name ? name : "joint " + std::to_string(d->efc_id[i]);
+    const std::string joint = ObjectName(m, mjOBJ_JOINT, d->efc_id[i], "joint");
     auto it = std::find_if(events->begin(), events->end(),
                            [&](const JointLimitEvent& e) { return e.joint == joint; });
     if (it == events->end()) {

@@ -185,6 +185,9 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
                                     {"seconds", Seconds(e.seconds)},
                                     {"max_torque", e.max_torque}});
   }
+  json["torque_max"] = {{"value", result.torque_max},
+                        {"actuator", result.torque_max_actuator},
+                        {"time", Seconds(result.torque_max_time)}};
   json["solves"] = result.solves;
   json["failed_solves"] = result.failed_solves;
   json["models"] = nlohmann::json::array();

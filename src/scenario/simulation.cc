@@ -226,7 +226,16 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
       ++result.solves;
     }
     wall_us += MicrosecondsSince(start);
-    if (controlled) RecordJointLimits(m, d, time, dt, &result.joint_limits);
+    if (controlled) {
+      RecordJointLimits(m, d, time, dt, &result.joint_limits);
+      int actuator = 0;
+      const double tau_max = control.tau.cwiseAbs().maxCoeff(&actuator);
+      if (tau_max > result.torque_max) {
+        result.torque_max = tau_max;
+        result.torque_max_actuator = ObjectName(m, mjOBJ_ACTUATOR, actuator, "actuator");
+        result.torque_max_time = time;
+      }
+    }
     if (checked) {
       const std::vector<LoggedQp>& log = callbacks.qp_log ? *callbacks.qp_log : check_log;
       if (!log.empty()) solver_check.Check(spec.solver, log.back());

@@ -50,6 +50,10 @@ struct RunResult {
   std::vector<ReducedModel> models;  // one per controller
   std::vector<SwitchEvent> switches;  // in order
   std::vector<JointLimitEvent> joint_limits;  // reached while controlled, in order
+  // the largest |τ| the controllers applied (before a fall), its actuator and when
+  double torque_max = 0;
+  std::string torque_max_actuator;
+  double torque_max_time = 0;
   // per foot (every controller's contact bodies) and per body named in expect.forward_min
   std::vector<std::pair<std::string, double>> forward_motion;  // m, +x from start to end
   std::vector<std::pair<std::string, double>> final_fz;        // N, feet only, at the end

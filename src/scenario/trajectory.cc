@@ -34,10 +34,10 @@ std::vector<std::string> TrajectoryColumns(const Robot& robot, int k,
     columns.push_back(column);
   }
   for (int j : HingeJoints(m)) {
-    columns.push_back(std::string("theta_") + mj_id2name(m, mjOBJ_JOINT, j));
+    columns.push_back("theta_" + ObjectName(m, mjOBJ_JOINT, j, "joint"));
   }
   for (int i = 0; i < m->nu; ++i) {
-    columns.push_back(std::string("tau_") + mj_id2name(m, mjOBJ_ACTUATOR, i));
+    columns.push_back("tau_" + ObjectName(m, mjOBJ_ACTUATOR, i, "actuator"));
   }
   return columns;
 }

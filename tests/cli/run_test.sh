@@ -40,7 +40,8 @@ python3 - "$out/summary.json" "$out/trajectory.csv" <<'PY' || fail=1
 import csv, json, sys
 s = json.load(open(sys.argv[1]))
 ok = True
-for key in ["name", "passed", "fell", "duration", "expectations", "timing", "joint_limits"]:
+for key in ["name", "passed", "fell", "duration", "expectations", "timing", "joint_limits",
+            "torque_max"]:
     if key not in s:
         print("FAIL summary.json lacks", key); ok = False
 for key in ["control_us_median", "step_us_median", "realtime_factor"]:

@@ -171,6 +171,34 @@ TEST(SimulationTest, JointLimitsAreTheStepsWhereAJointIsOutsideItsRange) {
             m->key_qpos[key * m->nq + m->jnt_qposadr[knee]]);
 }
 
+TEST(SimulationTest, LargestTorqueStandingIsTheHoldingTorques) {
+  Scenario s = MakeScenario("torque", std::string("duration: 0.3\n") + kController);
+  RunResult r = RunScenario(s);
+  ASSERT_FALSE(r.fell);
+  const Eigen::VectorXd& tau0 = r.models[0].tau0;
+  const double tau0_max = tau0.cwiseAbs().maxCoeff();
+  // standing, the qp's torques stay within 0.2% of τ₀ (torque_optimization_test); 1% here
+  EXPECT_NEAR(r.torque_max, tau0_max, 0.01 * tau0_max);
+  // on an actuator whose τ₀ is the largest (left and right are mirror images: either ankle)
+  Robot robot = Robot::Load(testing::HumanoidPath());
+  const int actuator = mj_name2id(robot.model(), mjOBJ_ACTUATOR, r.torque_max_actuator.c_str());
+  ASSERT_GE(actuator, 0);
+  EXPECT_NEAR(std::abs(tau0[actuator]), tau0_max, 1e-6 * tau0_max);
+  // the same number as the largest entry of the trajectory's tau_ columns, at its time
+  const Trajectory& t = r.trajectory;
+  const int column = t.Column("tau_" + r.torque_max_actuator);
+  ASSERT_GE(column, 0);
+  double from_rows = 0, at = -1;
+  for (const auto& row : t.rows) {
+    if (std::abs(row[column]) > from_rows) {
+      from_rows = std::abs(row[column]);
+      at = row[t.Column("time")];
+    }
+  }
+  EXPECT_EQ(r.torque_max, from_rows);
+  EXPECT_EQ(r.torque_max_time, at);
+}
+
 TEST(SimulationTest, ControllersSwitchInOrderAndTheNextStartsFromTheMeasuredState) {
   Scenario s = MakeScenario("two", R"(duration: 0.05
 initial_pose: upright
