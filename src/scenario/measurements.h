@@ -34,7 +34,7 @@ struct JointLimitEvent {
   std::string joint;
   double first_time = 0;  // s
   double seconds = 0;     // s at the limit, in all
-  double max_torque = 0;  // n·m, the largest torque the limit applied
+  double max_torque = 0;  // N·m, the largest torque the limit applied
 };
 
 // adds the joint-limit constraints active in d (after mj_step2 of the state at `time`) to
