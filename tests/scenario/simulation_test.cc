@@ -31,10 +31,17 @@ controllers:
   - {nominal_pose: upright, contacts: [left_foot, right_foot], order: 2}
 )";
 
+// the k = 2 controller for `duration` s with one push at the chest from 0.1 s to 0.2 s;
+// `push` holds its force and point, `rest` any further keys
+Scenario ChestPush(const std::string& name, double duration, const std::string& push,
+                   const std::string& rest = "") {
+  return MakeScenario(name, "duration: " + std::to_string(duration) + "\n" + kController +
+                                "pushes:\n  - {body: chest, start: 0.1, end: 0.2, " + push +
+                                "}\n" + rest);
+}
+
 TEST(SimulationTest, PushActsForItsIntervalWithItsForce) {
-  Scenario s = MakeScenario("impulse", std::string("duration: 0.25\n") + kController +
-                                           "pushes:\n  - {body: chest, force: [200, 0, 0], "
-                                           "start: 0.1, end: 0.2}\n");
+  Scenario s = ChestPush("impulse", 0.25, "force: [200, 0, 0]");
   RunResult r = RunScenario(s);
   const Trajectory& t = r.trajectory;
   const int time = t.Column("time"), push = t.Column("push_x");
@@ -59,9 +66,7 @@ TEST(SimulationTest, PushActsForItsIntervalWithItsForce) {
 TEST(SimulationTest, ExpectedFootForcesAreTheOnesMujocoMeasures) {
   // a 100 N push, which the robot survives: the soles stay flat, so mujoco's contacts should
   // give the forces the qp expected of its rigid flat-foot model
-  Scenario s = MakeScenario("expected_forces", std::string("duration: 0.5\n") + kController +
-                                                   "pushes:\n  - {body: chest, force: [100, 0, "
-                                                   "0], start: 0.1, end: 0.2}\n");
+  Scenario s = ChestPush("expected_forces", 0.5, "force: [100, 0, 0]");
   RunResult r = RunScenario(s);
   ASSERT_FALSE(r.fell);
   const Trajectory& t = r.trajectory;
@@ -98,9 +103,7 @@ TEST(SimulationTest, SameScenarioSameNumbers) {
 
 TEST(SimulationTest, AHardPushIsAFallAndTheRunGoesOnPassively) {
   // 600 N for 0.1 s (60 N·s) is three times what any of our controllers survives
-  Scenario s = MakeScenario("fall", std::string("duration: 2.5\n") + kController +
-                                        "pushes:\n  - {body: chest, force: [600, 0, 0], "
-                                        "start: 0.1, end: 0.2}\nexpect: {upright: false}\n");
+  Scenario s = ChestPush("fall", 2.5, "force: [600, 0, 0]", "expect: {upright: false}\n");
   RunResult r = RunScenario(s);
   EXPECT_TRUE(r.fell);
   EXPECT_GT(r.fall_time, 0.2);
@@ -117,9 +120,7 @@ TEST(SimulationTest, AHardPushIsAFallAndTheRunGoesOnPassively) {
 TEST(SimulationTest, JointLimitsAreTheStepsWhereAJointIsOutsideItsRange) {
   // the paper's shoulder push: by 0.26 s it twists the waist to its 0.8 rad yaw limit. the
   // record of mujoco's joint-limit constraints and the theta_ columns are independent paths
-  Scenario s = MakeScenario("limits", std::string("duration: 0.4\n") + kController +
-                                          "pushes:\n  - {body: chest, force: [200, 0, 0], "
-                                          "start: 0.1, end: 0.2, point: [0, -0.17, 0.325]}\n");
+  Scenario s = ChestPush("limits", 0.4, "force: [200, 0, 0], point: [0, -0.17, 0.325]");
   RunResult r = RunScenario(s);
   ASSERT_FALSE(r.fell);
   ASSERT_FALSE(r.joint_limits.empty());
