@@ -139,6 +139,9 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   json["final_q"] = result.final_q;
   json["foot_tilt_max"] = result.foot_tilt_max;
   json["tilted_time"] = result.tilted_time;
+  json["first_tilt_time"] = result.first_tilt_time >= 0
+                                ? nlohmann::json(Seconds(result.first_tilt_time))
+                                : nlohmann::json(nullptr);
   json["final_com_error"] = result.final_com_error;
   json["final_joint_error"] = result.final_joint_error;
   if (result.fidelity.size() > 0) {

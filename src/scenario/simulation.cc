@@ -314,6 +314,7 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
       tilted = tilted || tilt > scenario.expect.tilt_threshold;
     }
     if (tilted) result.tilted_time += dt;
+    if (tilted && result.first_tilt_time < 0) result.first_tilt_time = time;
     if (callbacks.on_step) callbacks.on_step(time, m, d, arrows);
 
     const bool diverged = !Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq).allFinite();

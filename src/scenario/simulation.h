@@ -38,6 +38,7 @@ struct RunResult {
   double final_q = 0;      // |q| at the end
   double foot_tilt_max = 0;
   double tilted_time = 0;  // s with a contact sole tilted over the threshold
+  double first_tilt_time = -1;  // s: when a contact sole first tilted over it; −1: never
   double final_com_error = 0;    // m, |com − com of the last controller's nominal pose|
   double final_joint_error = 0;  // rad, max over hinges of |θ ⊖ θ_ref| at the end
   // the reduced model under the same controller from the same start (first controller, until

@@ -108,6 +108,11 @@ TEST(SimulationTest, AHardPushIsAFallAndTheRunGoesOnPassively) {
   EXPECT_TRUE(r.fell);
   EXPECT_GT(r.fall_time, 0.2);
   EXPECT_FALSE(r.fall_reason.empty());
+  // the soles tip over before the robot is down: flat contact is lost after the push starts
+  // and before the fall
+  EXPECT_GE(r.first_tilt_time, 0.1);
+  EXPECT_LT(r.first_tilt_time, r.fall_time);
+  EXPECT_GT(r.tilted_time, 0);
   // the record covers the whole duration; after the fall no qp is solved
   EXPECT_EQ(static_cast<int>(r.trajectory.rows.size()), 2500);
   EXPECT_LT(r.solves, 2500);
@@ -176,6 +181,9 @@ TEST(SimulationTest, LargestTorqueStandingIsTheHoldingTorques) {
   Scenario s = MakeScenario("torque", std::string("duration: 0.3\n") + kController);
   RunResult r = RunScenario(s);
   ASSERT_FALSE(r.fell);
+  // standing the soles stay flat (tilt 7e-6 rad against the 0.02 threshold)
+  EXPECT_EQ(r.first_tilt_time, -1);
+  EXPECT_EQ(r.tilted_time, 0);
   const Eigen::VectorXd& tau0 = r.models[0].tau0;
   const double tau0_max = tau0.cwiseAbs().maxCoeff();
   // standing, the qp's torques stay within 0.2% of τ₀ (torque_optimization_test); 1% here
