@@ -154,6 +154,7 @@ TEST(SimulationTest, JointLimitsAreTheStepsWhereAJointIsOutsideItsRange) {
   }
   // and no joint outside its range is missing from the record
   for (int j = 1; j < m->njnt; ++j) {
+    if (!m->jnt_limited[j]) continue;  // no range to leave
     const int column = t.Column(std::string("theta_") + mj_id2name(m, mjOBJ_JOINT, j));
     ASSERT_GE(column, 0);
     const double low = m->jnt_range[2 * j], high = m->jnt_range[2 * j + 1];
