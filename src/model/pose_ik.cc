@@ -240,8 +240,7 @@ std::string RangeViolations(const Robot& robot, const Eigen::VectorXd& qpos) {
     double value = qpos[m->jnt_qposadr[j]];
     double low = m->jnt_range[2 * j], high = m->jnt_range[2 * j + 1];
     if (value >= low - kRangeTolerance && value <= high + kRangeTolerance) continue;
-    const char* name = mj_id2name(m, mjOBJ_JOINT, j);
-    violations.push_back(std::string(name ? name : "joint" + std::to_string(j)) + " " +
+    violations.push_back(ObjectName(m, mjOBJ_JOINT, j, "joint") + " " +
                          Format(value) + " not in [" + Format(low) + ", " + Format(high) +
                          "]");
   }

@@ -60,11 +60,11 @@ std::string FallReason(const mjModel* m, const mjData* d, const std::set<int>& f
     if (body1 != 0 && body2 != 0) continue;
     const int body = body1 == 0 ? body2 : body1;
     if (!feet.count(body)) {
-      return std::string("body '") + mj_id2name(m, mjOBJ_BODY, body) + "' touched the floor";
+      return "body '" + ObjectName(m, mjOBJ_BODY, body, "body") + "' touched the floor";
     }
   }
   if (d->xpos[3 * root_body + 2] < minimum_height) {
-    return std::string("body '") + mj_id2name(m, mjOBJ_BODY, root_body) + "' dropped below " +
+    return "body '" + ObjectName(m, mjOBJ_BODY, root_body, "body") + "' dropped below " +
            std::to_string(minimum_height) + " m";
   }
   return "";
