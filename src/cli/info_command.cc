@@ -2,12 +2,17 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "cli/names.h"
 #include "model/constrained_dynamics.h"
 #include "model/holding_torque.h"
+#include "model/error.h"
 #include "model/robot.h"
+#include "model/support_polygon.h"
+#include "model/tip_bound.h"
 
 namespace hbal {
 namespace {
@@ -16,7 +21,49 @@ struct InfoOptions {
   std::string mjcf;
   std::string contacts;
   std::string pose = "default";
+  std::string push_body;
+  std::vector<double> push_point;      // body frame; empty: the body's com
+  std::vector<double> push_direction = {1, 0};
+  double push_duration = 0.1;
 };
+
+// how far the pose is from tipping over its soles, and (with a push body) the ankle-strategy
+// bound on a push there
+void PrintMargins(const InfoOptions& options, const Robot& robot, const Eigen::VectorXd& qpos,
+                  const std::vector<int>& bodies) {
+  const mjModel* m = robot.model();
+  SupportMargins margins = ComputeSupportMargins(m, robot.data(), qpos, bodies);
+  std::printf("com %.4f %.4f %.4f\n", margins.com.x(), margins.com.y(), margins.com.z());
+  std::printf("com_height %.4f\n", margins.com_height);
+  if (!margins.inside) {
+    if (!options.push_body.empty()) {
+      throw Error("info: no tip bound for --push " + options.push_body + ": the com is outside " +
+                  "the support polygon of " + options.contacts);
+    }
+    std::printf("support_margin none (the com is outside the support polygon)\n");
+    return;
+  }
+  std::printf("support_margin forward %.4f backward %.4f left %.4f right %.4f\n",
+              margins.forward, margins.backward, margins.left, margins.right);
+  std::printf("lipm_omega %.3f\n", margins.lipm_omega);
+  // the linear inverted pendulum's capture bound on a com velocity change: v ≤ ω d
+  double capture = robot.TotalMass() * margins.lipm_omega;
+  std::printf("lipm_impulse forward %.2f backward %.2f left %.2f right %.2f\n",
+              capture * margins.forward, capture * margins.backward, capture * margins.left,
+              capture * margins.right);
+  if (options.push_body.empty()) return;
+  std::optional<Eigen::Vector3d> point;
+  if (!options.push_point.empty()) {
+    point = Eigen::Vector3d(options.push_point[0], options.push_point[1], options.push_point[2]);
+  }
+  Eigen::Vector2d direction(options.push_direction[0], options.push_direction[1]);
+  TipBound bound = ComputeTipBound(m, robot.data(), qpos, bodies, robot.BodyId(options.push_body),
+                                   point, direction, options.push_duration);
+  std::printf("tip_bound %s impulse %.2f force %.1f duration %.3f\n", options.push_body.c_str(),
+              bound.impulse, bound.force, options.push_duration);
+  std::printf("tip_pivot edge_distance %.4f lever %.4f inertia %.3f barrier %.3f\n",
+              bound.edge_distance, bound.lever, bound.inertia, bound.barrier);
+}
 
 void RunInfo(const InfoOptions& options) {
   Robot robot = Robot::Load(options.mjcf);
@@ -30,7 +77,10 @@ void RunInfo(const InfoOptions& options) {
   std::printf("keyframes:");
   for (const std::string& name : robot.KeyframeNames()) std::printf(" %s", name.c_str());
   std::printf("\n");
-  if (options.contacts.empty()) return;
+  if (options.contacts.empty()) {
+    if (!options.push_body.empty()) throw Error("info: --push needs --contacts");
+    return;
+  }
 
   std::vector<int> bodies = robot.BodyIds(SplitNames(options.contacts));
   Eigen::VectorXd qpos = robot.PoseQpos(options.pose);
@@ -45,17 +95,27 @@ void RunInfo(const InfoOptions& options) {
   std::printf("tau0_residual %.3g\n", hold.acceleration_residual);
   std::printf("tau0_min_corner_fz %.3f\n", hold.min_normal_force);
   std::printf("tau0_floor_can_hold %s\n", hold.FloorCanHold() ? "yes" : "no");
+  PrintMargins(options, robot, qpos, bodies);
 }
 
 }  // namespace
 
 void AddInfoCommand(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
-  CLI::App* info = app.add_subcommand("info", "print a model's sizes, bodies and constrained rank");
+  CLI::App* info = app.add_subcommand("info", "print a model's sizes, bodies, constrained rank and support margins");
   info->add_option("mjcf", options->mjcf, "MJCF model file")->required();
   info->add_option("--contacts", options->contacts,
                    "comma-separated contact bodies (6 constraints each)");
   info->add_option("--pose", options->pose, "keyframe name, or 'default' for qpos0");
+  info->add_option("--push", options->push_body,
+                   "body pushed: print the ankle-strategy bound on a push there (with --contacts)");
+  info->add_option("--push-point", options->push_point, "x,y,z in the body's frame (m); its com")
+      ->delimiter(',')
+      ->expected(3);
+  info->add_option("--push-direction", options->push_direction, "x,y in the world (default 1,0)")
+      ->delimiter(',')
+      ->expected(2);
+  info->add_option("--push-duration", options->push_duration, "how long the push lasts (s)");
   info->callback([options] { RunInfo(*options); });
 }
 

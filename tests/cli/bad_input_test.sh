@@ -31,6 +31,11 @@ expect_error "unknown body" "left_hoof" "$hbal" info "$model" --contacts left_ho
 expect_error "unknown body lists names" "left_foot" "$hbal" info "$model" --contacts left_hoof
 expect_error "unknown pose" "crouch" "$hbal" info "$model" --contacts left_foot --pose crouch
 expect_error "no box sole" "box" "$hbal" info "$model" --contacts left_hand
+expect_error "push without contacts" "--contacts" "$hbal" info "$model" --push chest
+expect_error "push unknown body" "chestt" "$hbal" info "$model" --contacts left_foot,right_foot --push chestt
+expect_error "push zero direction" "direction" "$hbal" info "$model" --contacts left_foot,right_foot --push chest --push-direction 0,0
+expect_error "push nan duration" "duration" "$hbal" info "$model" --contacts left_foot,right_foot --push chest --push-duration nan
+expect_error "push com off one sole" "outside" "$hbal" info "$model" --contacts left_foot --pose upright --push chest
 
 # derive and modes
 feet=left_foot,right_foot

@@ -1,0 +1,112 @@
+#include "model/support_polygon.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "model/error.h"
+
+namespace hbal {
+namespace {
+
+double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+// andrew's monotone chain; collinear points dropped
+std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points) {
+  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::vector<Eigen::Vector2d> hull(2 * points.size());
+  int k = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    while (k >= 2 && Cross(hull[k - 1] - hull[k - 2], points[i] - hull[k - 2]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  for (int i = static_cast<int>(points.size()) - 2, lower = k + 1; i >= 0; --i) {
+    while (k >= lower && Cross(hull[k - 1] - hull[k - 2], points[i] - hull[k - 2]) <= 0) --k;
+    hull[k++] = points[i];
+  }
+  hull.resize(std::max(k - 1, 0));
+  return hull;
+}
+
+}  // namespace
+
+SupportPolygon::SupportPolygon(const std::vector<Sole>& soles) {
+  std::vector<Eigen::Vector2d> points;
+  for (const Sole& sole : soles) {
+    for (const Eigen::Vector3d& corner : sole.corners) {
+      points.push_back(corner.head<2>());
+      floor_height_ += corner.z();
+    }
+  }
+  if (points.empty()) throw Error("support polygon: no contact soles");
+  floor_height_ /= points.size();
+  vertices_ = ConvexHull(points);
+  if (vertices_.size() < 3) throw Error("support polygon: the soles have no area");
+}
+
+bool SupportPolygon::Contains(const Eigen::Vector2d& p) const {
+  const int n = vertices_.size();
+  for (int i = 0; i < n; ++i) {
+    if (Cross(vertices_[(i + 1) % n] - vertices_[i], p - vertices_[i]) < 0) return false;
+  }
+  return true;
+}
+
+SupportPolygon::Exit SupportPolygon::RayExit(const Eigen::Vector2d& p,
+                                             const Eigen::Vector2d& direction) const {
+  // p + t·direction meets edge a + s(b − a), s in [0, 1], at the smallest t ≥ 0
+  Exit exit;
+  exit.distance = std::numeric_limits<double>::infinity();
+  const int n = vertices_.size();
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector2d a = vertices_[i], edge = vertices_[(i + 1) % n] - a;
+    double denom = Cross(direction, edge);
+    if (denom <= 0) continue;  // parallel, or entering through this edge
+    double t = Cross(a - p, edge) / denom;
+    double s = Cross(a - p, direction) / denom;
+    if (t >= 0 && s >= -1e-12 && s <= 1 + 1e-12 && t < exit.distance) {
+      exit.distance = t;
+      exit.edge = i;
+    }
+  }
+  return exit;
+}
+
+std::vector<Sole> SolesAt(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
+                          const std::vector<int>& contact_bodies) {
+  if (qpos.size() != m->nq || !qpos.allFinite()) {
+    throw Error("support polygon: qpos needs " + std::to_string(m->nq) + " finite numbers");
+  }
+  Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = qpos;
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  std::vector<Sole> soles;
+  for (int body : contact_bodies) soles.push_back(FindSole(m, d, body));
+  return soles;
+}
+
+SupportMargins ComputeSupportMargins(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
+                                     const std::vector<int>& contact_bodies) {
+  SupportPolygon polygon(SolesAt(m, d, qpos, contact_bodies));
+  SupportMargins margins;
+  margins.com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com);  // world body: whole robot
+  margins.com_height = margins.com.z() - polygon.floor_height();
+  Eigen::Vector2d ground = margins.com.head<2>();
+  margins.inside = polygon.Contains(ground);
+  if (margins.inside) {
+    margins.forward = polygon.RayExit(ground, {1, 0}).distance;
+    margins.backward = polygon.RayExit(ground, {-1, 0}).distance;
+    margins.left = polygon.RayExit(ground, {0, 1}).distance;
+    margins.right = polygon.RayExit(ground, {0, -1}).distance;
+  }
+  double gravity = Eigen::Map<const Eigen::Vector3d>(m->opt.gravity).norm();
+  if (margins.com_height > 0) margins.lipm_omega = std::sqrt(gravity / margins.com_height);
+  return margins;
+}
+
+}  // namespace hbal
