@@ -44,6 +44,13 @@ void PrintOutcome(const RunOutcome& outcome) {
   std::printf("  joint limits reached while controlled:%s\n", limits.c_str());
   std::printf("  largest torque while controlled: %.1f N·m at %s, %.3f s\n", r.torque_max,
               r.torque_max_actuator.c_str(), r.torque_max_time);
+  for (size_t i = 0; i < r.push_bounds.size(); ++i) {
+    const PushBound& bound = r.push_bounds[i];
+    if (!bound.bound_force) continue;
+    std::printf("  push at %s: %.0f N, ankle-strategy bound %.1f N (%.2f of it)\n",
+                bound.body.c_str(), bound.force, *bound.bound_force,
+                bound.force / *bound.bound_force);
+  }
   std::printf("  output in %s\n", outcome.out.c_str());
 }
 

@@ -5,7 +5,10 @@
 
 #include <Eigen/Geometry>
 
+#include "model/error.h"
 #include "model/robot.h"
+#include "model/support_polygon.h"
+#include "model/tip_bound.h"
 
 namespace hbal {
 
@@ -92,6 +95,33 @@ std::vector<PushArrow> ApplyPushes(const mjModel* m, mjData* d, const std::vecto
     arrows.push_back({point, push.force});
   }
   return arrows;
+}
+
+std::vector<PushBound> PushBounds(const Robot& robot, const Eigen::VectorXd& initial,
+                                  const std::vector<int>& contact_bodies,
+                                  const std::vector<PushSpec>& pushes,
+                                  const std::vector<int>& push_bodies) {
+  const mjModel* m = robot.model();
+  MjDataPtr scratch = robot.MakeData();
+  SupportMargins margins = ComputeSupportMargins(m, scratch.get(), initial, contact_bodies);
+  std::vector<PushBound> bounds;
+  for (size_t i = 0; i < pushes.size(); ++i) {
+    const PushSpec& push = pushes[i];
+    PushBound bound;
+    bound.body = push.body;
+    Eigen::Vector2d horizontal = push.force.head<2>();
+    bound.force = horizontal.norm();
+    if (bound.force > 0 && margins.inside) {
+      std::optional<Eigen::Vector3d> point;
+      if (push.at_point) point = push.point;
+      TipBound tip = ComputeTipBound(m, scratch.get(), initial, contact_bodies, push_bodies[i],
+                                     point, horizontal, push.end - push.start);
+      bound.bound_force = tip.force;
+      bound.bound_impulse = tip.impulse;
+    }
+    bounds.push_back(bound);
+  }
+  return bounds;
 }
 
 }  // namespace hbal

@@ -3,6 +3,7 @@
 #ifndef HBAL_SCENARIO_MEASUREMENTS_H_
 #define HBAL_SCENARIO_MEASUREMENTS_H_
 
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
+#include "model/robot.h"
 #include "scenario/scenario.h"
 
 namespace hbal {
@@ -51,6 +53,21 @@ std::string FallReason(const mjModel* m, const mjData* d, const std::set<int>& f
 // with the moment of the force about the com)
 std::vector<PushArrow> ApplyPushes(const mjModel* m, mjData* d, const std::vector<PushSpec>& pushes,
                                    const std::vector<int>& push_bodies, double time);
+
+// a push against the ankle-strategy bound of model/tip_bound.h, at the initial pose on the first
+// controller's contacts: the largest force the robot, rigid and pivoting on its support edge,
+// would survive held as long, at the same point and horizontal direction
+struct PushBound {
+  std::string body;
+  double force = 0;                     // N, the push's horizontal magnitude
+  // none for a vertical push, or a com already outside the support polygon
+  std::optional<double> bound_force;    // N
+  std::optional<double> bound_impulse;  // N·s, instantaneous
+};
+std::vector<PushBound> PushBounds(const Robot& robot, const Eigen::VectorXd& initial,
+                                  const std::vector<int>& contact_bodies,
+                                  const std::vector<PushSpec>& pushes,
+                                  const std::vector<int>& push_bodies);
 
 }  // namespace hbal
 

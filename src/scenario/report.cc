@@ -191,6 +191,23 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   json["torque_max"] = {{"value", result.torque_max},
                         {"actuator", result.torque_max_actuator},
                         {"time", Seconds(result.torque_max_time)}};
+  json["pushes"] = nlohmann::json::array();
+  for (size_t i = 0; i < result.push_bounds.size(); ++i) {
+    const PushSpec& push = scenario.pushes[i];
+    const PushBound& bound = result.push_bounds[i];
+    nlohmann::json entry = {{"body", push.body},
+                            {"horizontal_force", bound.force},
+                            {"duration", Seconds(push.end - push.start)},
+                            {"ankle_bound_force", nullptr},
+                            {"ankle_bound_impulse", nullptr},
+                            {"fraction_of_bound", nullptr}};
+    if (bound.bound_force) {
+      entry["ankle_bound_force"] = *bound.bound_force;
+      entry["ankle_bound_impulse"] = *bound.bound_impulse;
+      entry["fraction_of_bound"] = bound.force / *bound.bound_force;
+    }
+    json["pushes"].push_back(entry);
+  }
   json["solves"] = result.solves;
   json["failed_solves"] = result.failed_solves;
   json["models"] = nlohmann::json::array();

@@ -154,6 +154,8 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     FailAt(scenario, std::max(1, scenario.initial_pose.line),
            std::string("initial_pose: ") + e.what());
   }
+  result.push_bounds =
+      PushBounds(robot, initial, contact_sets[0], scenario.pushes, push_bodies);
   mju_copy(d->qpos, initial.data(), m->nq);
   mju_zero(d->qvel, m->nv);
   mj_forward(m, d);

@@ -55,6 +55,7 @@ struct RunResult {
   double torque_max = 0;
   std::string torque_max_actuator;
   double torque_max_time = 0;
+  std::vector<PushBound> push_bounds;  // per push, its ankle-strategy bound (measurements.h)
   // per foot (every controller's contact bodies) and per body named in expect.forward_min
   std::vector<std::pair<std::string, double>> forward_motion;  // m, +x from start to end
   std::vector<std::pair<std::string, double>> final_fz;        // N, feet only, at the end

@@ -32,6 +32,8 @@ out=$tmp/out
 for f in summary.json trajectory.csv q.png forces.png joints.png filmstrip.png video.mp4; do
   check "run writes $f" test -s "$out/$f"
 done
+check "run prints the push's ankle-strategy bound" \
+  grep -q "push at chest: 100 N, ankle-strategy bound" "$tmp/run.log"
 check "run says no joint reached its range" \
   grep -q "joint limits reached while controlled: none" "$tmp/run.log"
 check "no temporary files are left" test -z "$(find "$out" -name '*.tmp*')"
@@ -41,7 +43,7 @@ import csv, json, sys
 s = json.load(open(sys.argv[1]))
 ok = True
 for key in ["name", "passed", "fell", "duration", "expectations", "timing", "joint_limits",
-            "torque_max"]:
+            "torque_max", "pushes"]:
     if key not in s:
         print("FAIL summary.json lacks", key); ok = False
 for key in ["control_us_median", "step_us_median", "realtime_factor"]:
@@ -64,6 +66,10 @@ if abs(fz - 588.6) > 0.02 * 588.6:
 # a 100 N push takes no joint to its range
 if s["joint_limits"] != []:
     print("FAIL joint limits reached", s["joint_limits"]); ok = False
+# the 100 N push against its ankle-strategy bound: about 200 N at the chest's com for 0.1 s
+push = s["pushes"][0]
+if push["horizontal_force"] != 100 or not 0 < push["fraction_of_bound"] < 1:
+    print("FAIL push bound", push); ok = False
 print("ok   summary.json and trajectory.csv" if ok else "FAIL summary.json or trajectory.csv")
 sys.exit(0 if ok else 1)
 PY

@@ -11,6 +11,7 @@
 
 #include "model/error.h"
 #include "model/robot.h"
+#include "model/tip_bound.h"
 #include "scenario/report.h"
 #include "scenario/scenario.h"
 #include "test_paths.h"
@@ -61,6 +62,38 @@ TEST(SimulationTest, PushActsForItsIntervalWithItsForce) {
   // the push moves the robot forward: the com has gained forward speed by 0.25 s
   const int com_x = t.Column("com_x");
   EXPECT_GT(t.rows.back()[com_x] - t.rows[0][com_x], 1e-3);
+}
+
+TEST(SimulationTest, EachPushHasTheTipBoundOfItsPointDirectionAndDuration) {
+  Scenario s = MakeScenario("bounds", std::string("duration: 0.01\n") + kController + R"(pushes:
+  - {body: chest, force: [200, 0, 0], start: 0.1, end: 0.2}
+  - {body: chest, force: [200, 0, 0], start: 0.1, end: 0.2, point: [0, -0.17, 0.325]}
+  - {body: chest, force: [0, 0, 100], start: 0.1, end: 0.2}
+  - {body: chest, force: [0, -150, 0], start: 0.1, end: 0.15}
+)");
+  RunResult r = RunScenario(s);
+  ASSERT_EQ(r.push_bounds.size(), 4u);
+  Robot robot = Robot::Load(testing::HumanoidPath());
+  const Eigen::VectorXd upright = robot.PoseQpos("upright");
+  const std::vector<int> feet = robot.BodyIds({"left_foot", "right_foot"});
+  const int chest = robot.BodyId("chest");
+  auto direct = [&](std::optional<Eigen::Vector3d> point, Eigen::Vector2d direction,
+                    double duration) {
+    return ComputeTipBound(robot.model(), robot.data(), upright, feet, chest, point, direction,
+                           duration).force;
+  };
+  // the run's bounds are the model stage's for the same push: its point, direction, duration
+  // (1e-9 relative: the bisection's tolerance)
+  const double at_com = direct(std::nullopt, {1, 0}, 0.1);
+  EXPECT_NEAR(*r.push_bounds[0].bound_force, at_com, 1e-9 * at_com);
+  const double at_shoulder = direct(Eigen::Vector3d(0, -0.17, 0.325), {1, 0}, 0.1);
+  EXPECT_NEAR(*r.push_bounds[1].bound_force, at_shoulder, 1e-9 * at_shoulder);
+  EXPECT_LT(at_shoulder, at_com);  // higher up: a longer lever about the toes
+  EXPECT_FALSE(r.push_bounds[2].bound_force.has_value());  // straight down: tips nothing
+  EXPECT_EQ(r.push_bounds[3].force, 150);
+  const double sideways = direct(std::nullopt, {0, -1}, 0.05);
+  EXPECT_NEAR(*r.push_bounds[3].bound_force, sideways, 1e-9 * sideways);
+  EXPECT_GT(sideways, at_com);  // half as long and over the wider sideways margin
 }
 
 TEST(SimulationTest, ExpectedFootForcesAreTheOnesMujocoMeasures) {
