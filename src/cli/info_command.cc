@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/names.h"
+#include "cli/pose_options.h"
 #include "model/constrained_dynamics.h"
 #include "model/holding_torque.h"
 #include "model/error.h"
@@ -20,7 +21,7 @@ namespace {
 struct InfoOptions {
   std::string mjcf;
   std::string contacts;
-  std::string pose = "default";
+  PoseOptions pose;
   std::string push_body;
   std::vector<double> push_point;      // body frame; empty: the body's com
   std::vector<double> push_direction = {1, 0};
@@ -66,6 +67,12 @@ void PrintMargins(const InfoOptions& options, const Robot& robot, const Eigen::V
 }
 
 void RunInfo(const InfoOptions& options) {
+  if (options.contacts.empty()) {
+    if (!options.push_body.empty()) throw Error("info: --push needs --contacts");
+    if (options.pose.HasIkTarget()) {
+      throw Error("info: a pose ik target needs --contacts, the bodies it keeps fixed");
+    }
+  }
   Robot robot = Robot::Load(options.mjcf);
   const mjModel* m = robot.model();
   std::printf("mjcf %s\n", options.mjcf.c_str());
@@ -77,16 +84,14 @@ void RunInfo(const InfoOptions& options) {
   std::printf("keyframes:");
   for (const std::string& name : robot.KeyframeNames()) std::printf(" %s", name.c_str());
   std::printf("\n");
-  if (options.contacts.empty()) {
-    if (!options.push_body.empty()) throw Error("info: --push needs --contacts");
-    return;
-  }
+  if (options.contacts.empty()) return;
 
-  std::vector<int> bodies = robot.BodyIds(SplitNames(options.contacts));
-  Eigen::VectorXd qpos = robot.PoseQpos(options.pose);
+  std::vector<std::string> contacts = SplitNames(options.contacts);
+  std::vector<int> bodies = robot.BodyIds(contacts);
+  Eigen::VectorXd qpos = ResolvePoseOptions(robot, options.pose, contacts);
   ConstrainedDynamics dyn = ComputeConstrainedDynamics(
       m, robot.data(), qpos, Eigen::VectorXd::Zero(m->nv), bodies, DynamicsTerms::kPhiOnly);
-  std::printf("pose %s\n", options.pose.c_str());
+  std::printf("pose %s\n", PoseLabel(options.pose).c_str());
   std::printf("contacts %s\n", options.contacts.c_str());
   std::printf("constraints %d\n", static_cast<int>(dyn.Jc.rows()));
   std::printf("rank %d\n", SymmetricRank(dyn.Phi));
@@ -106,7 +111,7 @@ void AddInfoCommand(CLI::App& app) {
   info->add_option("mjcf", options->mjcf, "MJCF model file")->required();
   info->add_option("--contacts", options->contacts,
                    "comma-separated contact bodies (6 constraints each)");
-  info->add_option("--pose", options->pose, "keyframe name, or 'default' for qpos0");
+  AddPoseOptions(info, &options->pose);
   info->add_option("--push", options->push_body,
                    "body pushed: print the ankle-strategy bound on a push there (with --contacts)");
   info->add_option("--push-point", options->push_point, "x,y,z in the body's frame (m); its com")

@@ -35,6 +35,8 @@ expect_error "push without contacts" "--contacts" "$hbal" info "$model" --push c
 expect_error "push unknown body" "chestt" "$hbal" info "$model" --contacts left_foot,right_foot --push chestt
 expect_error "push zero direction" "direction" "$hbal" info "$model" --contacts left_foot,right_foot --push chest --push-direction 0,0
 expect_error "push nan duration" "duration" "$hbal" info "$model" --contacts left_foot,right_foot --push chest --push-duration nan
+expect_error "ik target without contacts" "--contacts" "$hbal" info "$model" --com-shift 0,0.11,0
+expect_error "ik target out of reach" "com" "$hbal" info "$model" --contacts left_foot,right_foot --pose upright --com-shift 0,0.5,0
 expect_error "push com off one sole" "outside" "$hbal" info "$model" --contacts left_foot --pose upright --push chest
 
 # derive and modes

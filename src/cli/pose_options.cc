@@ -1,0 +1,94 @@
+#include "cli/pose_options.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "model/error.h"
+#include "model/pose_ik.h"
+
+namespace hbal {
+
+void AddPoseOptions(CLI::App* command, PoseOptions* options) {
+  auto* pose = command->add_option("--pose", options->pose,
+                                   "keyframe name, or 'default' for qpos0");
+  command->add_option("--qpos-file", options->qpos_file, "JSON array of nq numbers: the pose")
+      ->excludes(pose);
+  command->add_option("--com-shift", options->com_shift,
+                      "generate the pose: --pose with the com moved by x,y,z (m), trunk upright")
+      ->delimiter(',')
+      ->expected(3);
+  command->add_option("--torso-pitch", options->torso_pitch,
+                      "generate the pose: the chest bent forward by this angle (rad), com held");
+  command->add_option("--knee-bend", options->knee_bend,
+                      "generate the pose: both knees bent by this angle more (rad), com held");
+}
+
+std::string PoseLabel(const PoseOptions& options) {
+  std::string label = options.qpos_file.empty() ? options.pose : options.qpos_file;
+  char text[96];
+  if (!options.com_shift.empty()) {
+    std::snprintf(text, sizeof(text), " com_shift %g,%g,%g", options.com_shift[0],
+                  options.com_shift[1], options.com_shift[2]);
+    label += text;
+  }
+  if (options.torso_pitch != 0) {
+    std::snprintf(text, sizeof(text), " torso_pitch %g", options.torso_pitch);
+    label += text;
+  }
+  if (options.knee_bend != 0) {
+    std::snprintf(text, sizeof(text), " knee_bend %g", options.knee_bend);
+    label += text;
+  }
+  return label;
+}
+
+Eigen::VectorXd ReadQposFile(const std::string& path, int nq) {
+  std::ifstream in(path);
+  if (!in) throw Error(path + ": cannot open file");
+  nlohmann::json value;
+  try {
+    value = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw Error(path + ": not valid json: " + e.what());
+  }
+  if (!value.is_array() || static_cast<int>(value.size()) != nq) {
+    throw Error(path + ": must be a json array of nq = " + std::to_string(nq) + " numbers");
+  }
+  Eigen::VectorXd qpos(nq);
+  for (int i = 0; i < nq; ++i) {
+    // nlohmann reads NaN as null: both are refused here
+    if (!value[i].is_number() || !std::isfinite(value[i].get<double>())) {
+      throw Error(path + ": entry " + std::to_string(i) + " is not a finite number");
+    }
+    qpos[i] = value[i].get<double>();
+  }
+  return qpos;
+}
+
+Eigen::VectorXd ResolvePoseOptions(const Robot& robot, const PoseOptions& options,
+                                   const std::vector<std::string>& contacts) {
+  Eigen::VectorXd qpos = options.qpos_file.empty() ? robot.PoseQpos(options.pose)
+                                                   : ReadQposFile(options.qpos_file, robot.nq());
+  if (!options.HasIkTarget()) return qpos;
+  if (!options.qpos_file.empty()) throw Error("--qpos-file cannot take a pose ik target");
+  if (!std::isfinite(options.torso_pitch) || !std::isfinite(options.knee_bend)) {
+    throw Error("--torso-pitch and --knee-bend must be finite");
+  }
+  PoseSpec spec;
+  spec.from = options.pose;
+  if (!options.com_shift.empty()) {
+    if (options.com_shift.size() != 3) throw Error("--com-shift needs three numbers, x,y,z");
+    spec.com_shift =
+        Eigen::Vector3d(options.com_shift[0], options.com_shift[1], options.com_shift[2]);
+    if (!spec.com_shift.allFinite()) throw Error("--com-shift must be three finite numbers");
+  }
+  spec.torso_pitch = options.torso_pitch;
+  spec.knee_bend = options.knee_bend;
+  spec.fixed = contacts;
+  return SolvePoseIk(robot, spec).qpos;
+}
+
+}  // namespace hbal
