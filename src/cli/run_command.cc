@@ -1,5 +1,6 @@
 #include "cli/run_command.h"
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -44,6 +45,14 @@ void PrintOutcome(const RunOutcome& outcome) {
   std::printf("  joint limits reached while controlled:%s\n", limits.c_str());
   std::printf("  largest torque while controlled: %.1f N·m at %s, %.3f s\n", r.torque_max,
               r.torque_max_actuator.c_str(), r.torque_max_time);
+  std::printf("  capture point: closest to the support polygon's edge %.1f mm %s at %.3f s",
+              1e3 * std::abs(r.capture_margin_min),
+              r.capture_margin_min < 0 ? "outside" : "inside", r.capture_margin_min_time);
+  if (r.capture_outside_time >= 0) {
+    std::printf("; first outside at %.3f s\n", r.capture_outside_time);
+  } else {
+    std::printf("; never outside\n");
+  }
   for (size_t i = 0; i < r.push_bounds.size(); ++i) {
     const PushBound& bound = r.push_bounds[i];
     if (!bound.bound_force) continue;

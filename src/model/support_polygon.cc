@@ -57,6 +57,16 @@ bool SupportPolygon::Contains(const Eigen::Vector2d& p) const {
   return true;
 }
 
+double SupportPolygon::SignedMargin(const Eigen::Vector2d& p) const {
+  const int n = vertices_.size();
+  double margin = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector2d edge = vertices_[(i + 1) % n] - vertices_[i];
+    margin = std::min(margin, Cross(edge, p - vertices_[i]) / edge.norm());
+  }
+  return margin;
+}
+
 SupportPolygon::Exit SupportPolygon::RayExit(const Eigen::Vector2d& p,
                                              const Eigen::Vector2d& direction) const {
   // p + t·direction meets edge a + s(b − a), s in [0, 1], at the smallest t ≥ 0

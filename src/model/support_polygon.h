@@ -21,6 +21,9 @@ class SupportPolygon {
   // mean height of the corners, m
   double floor_height() const { return floor_height_; }
   bool Contains(const Eigen::Vector2d& p) const;
+  // the smallest distance from p to an edge's line, positive inside, negative outside (then the
+  // distance beyond the edge it is furthest past)
+  double SignedMargin(const Eigen::Vector2d& p) const;
 
   struct Exit {
     double distance = 0;  // along the ray, m

@@ -54,6 +54,17 @@ std::string FallReason(const mjModel* m, const mjData* d, const std::set<int>& f
 std::vector<PushArrow> ApplyPushes(const mjModel* m, mjData* d, const std::vector<PushSpec>& pushes,
                                    const std::vector<int>& push_bodies, double time);
 
+// the linear inverted pendulum's capture point of the com, ξ = c + ċ/ω on the floor (x, y), and its
+// signed margin to the support polygon of contact_bodies' soles (m, positive inside): outside
+// it, no centre of pressure under the feet stops the com. at d's kinematics and velocities
+// (mj_step1 or mj_forward done); runs mj_subtreeVel
+struct CapturePoint {
+  Eigen::Vector2d xi;
+  double margin = 0;
+};
+CapturePoint MeasureCapturePoint(const mjModel* m, mjData* d,
+                                 const std::vector<int>& contact_bodies, double omega);
+
 // a push against the ankle-strategy bound of model/tip_bound.h, at the initial pose on the first
 // controller's contacts: the largest force the robot, rigid and pivoting on its support edge,
 // would survive held as long, at the same point and horizontal direction

@@ -191,6 +191,13 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   json["torque_max"] = {{"value", result.torque_max},
                         {"actuator", result.torque_max_actuator},
                         {"time", Seconds(result.torque_max_time)}};
+  json["capture_point"] = {
+      {"omega", result.capture_omega},
+      {"min_margin", result.capture_margin_min},
+      {"min_margin_time", Seconds(result.capture_margin_min_time)},
+      {"first_outside_time", result.capture_outside_time >= 0
+                                 ? nlohmann::json(Seconds(result.capture_outside_time))
+                                 : nlohmann::json(nullptr)}};
   json["pushes"] = nlohmann::json::array();
   for (size_t i = 0; i < result.push_bounds.size(); ++i) {
     const PushSpec& push = scenario.pushes[i];

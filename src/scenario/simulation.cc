@@ -17,6 +17,7 @@
 #include "model/error.h"
 #include "model/pose_ik.h"
 #include "model/robot.h"
+#include "model/support_polygon.h"
 #include "model/tangent.h"
 #include "scenario/controller_sequence.h"
 #include "scenario/measurements.h"
@@ -156,6 +157,11 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   }
   result.push_bounds =
       PushBounds(robot, initial, contact_sets[0], scenario.pushes, push_bodies);
+  {
+    MjDataPtr scratch = robot.MakeData();
+    result.capture_omega =
+        ComputeSupportMargins(m, scratch.get(), initial, contact_sets[0]).lipm_omega;
+  }
   mju_copy(d->qpos, initial.data(), m->nq);
   mju_zero(d->qvel, m->nv);
   mj_forward(m, d);
@@ -283,6 +289,18 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     row.insert(row.end(), d->xpos + 3 * root_body, d->xpos + 3 * root_body + 3);
     row.insert(row.end(), d->xquat + 4 * root_body, d->xquat + 4 * root_body + 4);
     row.insert(row.end(), d->subtree_com, d->subtree_com + 3);
+    const CapturePoint capture =
+        MeasureCapturePoint(m, d, model.contact_bodies, result.capture_omega);
+    row.insert(row.end(), {capture.xi.x(), capture.xi.y()});
+    if (controlled) {
+      if (step == 0 || capture.margin < result.capture_margin_min) {
+        result.capture_margin_min = capture.margin;
+        result.capture_margin_min_time = time;
+      }
+      if (capture.margin < 0 && result.capture_outside_time < 0) {
+        result.capture_outside_time = time;
+      }
+    }
     forces = MeasureFootForces(m, d, foot_list);
     for (size_t b = 0; b < foot_list.size(); ++b) {
       row.insert(row.end(), {forces.fz[b], forces.cop[b].x(), forces.cop[b].y()});

@@ -21,7 +21,7 @@ std::vector<std::string> TrajectoryColumns(const Robot& robot, int k,
     for (int i = 1; i <= k; ++i) columns.push_back(prefix + std::to_string(i));
   }
   for (const char* column : {"base_x", "base_y", "base_z", "base_qw", "base_qx", "base_qy",
-                             "base_qz", "com_x", "com_y", "com_z"}) {
+                             "base_qz", "com_x", "com_y", "com_z", "xi_x", "xi_y"}) {
     columns.push_back(column);
   }
   for (int body : foot_list) {

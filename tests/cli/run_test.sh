@@ -43,7 +43,7 @@ import csv, json, sys
 s = json.load(open(sys.argv[1]))
 ok = True
 for key in ["name", "passed", "fell", "duration", "expectations", "timing", "joint_limits",
-            "torque_max", "pushes"]:
+            "torque_max", "pushes", "capture_point"]:
     if key not in s:
         print("FAIL summary.json lacks", key); ok = False
 for key in ["control_us_median", "step_us_median", "realtime_factor"]:
@@ -53,7 +53,7 @@ if s["passed"] is not True or s["expectations"][0]["name"] != "upright":
     print("FAIL summary verdict", s["passed"], s["expectations"]); ok = False
 rows = list(csv.reader(open(sys.argv[2])))
 header = rows[0]
-for column in ["time", "q1", "q2", "base_x", "com_z", "fz_left_foot", "fz_right_foot",
+for column in ["time", "q1", "q2", "base_x", "com_z", "xi_x", "xi_y", "fz_left_foot", "fz_right_foot",
                "theta_left_knee", "tau_left_knee"]:
     if column not in header:
         print("FAIL trajectory.csv lacks", column); ok = False
@@ -66,6 +66,9 @@ if abs(fz - 588.6) > 0.02 * 588.6:
 # a 100 N push takes no joint to its range
 if s["joint_limits"] != []:
     print("FAIL joint limits reached", s["joint_limits"]); ok = False
+# a 100 N push keeps the capture point inside the support polygon
+if s["capture_point"]["first_outside_time"] is not None or not s["capture_point"]["min_margin"] > 0:
+    print("FAIL capture point", s["capture_point"]); ok = False
 # the 100 N push against its ankle-strategy bound: about 200 N at the chest's com for 0.1 s
 push = s["pushes"][0]
 if push["horizontal_force"] != 100 or not 0 < push["fraction_of_bound"] < 1:

@@ -27,6 +27,9 @@ TEST(SupportPolygonTest, RayExitMeetsTheEdgeItCrosses) {
               std::sqrt(0.5), 1e-12);
   // off centre: from (0.5, 0) along +y the edge x + y = 1 is 0.5 away
   EXPECT_NEAR(diamond.RayExit({0.5, 0}, {0, 1}).distance, 0.5, 1e-12);
+  // from the centre every edge line is 1/√2 away; (0.6, 0.6) is 0.2/√2 past the edge x + y = 1
+  EXPECT_NEAR(diamond.SignedMargin({0, 0}), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(diamond.SignedMargin({0.6, 0.6}), -0.2 * std::sqrt(0.5), 1e-12);
   EXPECT_TRUE(diamond.Contains({0.4, 0.4}));
   EXPECT_FALSE(diamond.Contains({0.6, 0.6}));
 }

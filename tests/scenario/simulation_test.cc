@@ -11,6 +11,7 @@
 
 #include "model/error.h"
 #include "model/robot.h"
+#include "model/support_polygon.h"
 #include "model/tip_bound.h"
 #include "scenario/report.h"
 #include "scenario/scenario.h"
@@ -96,6 +97,32 @@ TEST(SimulationTest, EachPushHasTheTipBoundOfItsPointDirectionAndDuration) {
   EXPECT_GT(sideways, at_com);  // half as long and over the wider sideways margin
 }
 
+TEST(SimulationTest, CapturePointIsTheComAheadByItsVelocityOverOmega) {
+  // during and after a 100 N push the com moves; xi = c + dc/dt / omega against dc/dt from the
+  // com columns' backward differences: mujoco's euler step moves qpos by dt times the new qvel,
+  // so (c_n - c_n-1) / dt is the velocity at step n up to the com's curvature along the step
+  // (measured 1.2e-6 m; 1e-5 m is 0.02% of the largest lead, 0.046 m: a wrong omega is more)
+  Scenario s = ChestPush("capture", 0.3, "force: [100, 0, 0]");
+  RunResult r = RunScenario(s);
+  const Trajectory& t = r.trajectory;
+  const int com_x = t.Column("com_x"), com_y = t.Column("com_y");
+  const int xi_x = t.Column("xi_x"), xi_y = t.Column("xi_y");
+  ASSERT_GE(xi_x, 0);
+  ASSERT_GT(r.capture_omega, 0);
+  double largest_lead = 0, worst = 0;
+  for (size_t i = 1; i < t.rows.size(); ++i) {
+    for (auto [com, xi] : {std::pair{com_x, xi_x}, std::pair{com_y, xi_y}}) {
+      const double velocity = (t.rows[i][com] - t.rows[i - 1][com]) / 1e-3;
+      const double lead = t.rows[i][xi] - t.rows[i][com];
+      worst = std::max(worst, std::abs(lead - velocity / r.capture_omega));
+      largest_lead = std::max(largest_lead, std::abs(lead));
+    }
+  }
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_GT(largest_lead, 1e-3);  // the push did move it: the check is not of zeros
+  EXPECT_EQ(r.capture_outside_time, -1);  // 100 N is survived with the soles flat
+}
+
 TEST(SimulationTest, ExpectedFootForcesAreTheOnesMujocoMeasures) {
   // a 100 N push, which the robot survives: the soles stay flat, so mujoco's contacts should
   // give the forces the qp expected of its rigid flat-foot model
@@ -146,6 +173,10 @@ TEST(SimulationTest, AHardPushIsAFallAndTheRunGoesOnPassively) {
   EXPECT_GE(r.first_tilt_time, 0.1);
   EXPECT_LT(r.first_tilt_time, r.fall_time);
   EXPECT_GT(r.tilted_time, 0);
+  // the capture point leaves the support polygon after the push starts and before the fall
+  EXPECT_GE(r.capture_outside_time, 0.1);
+  EXPECT_LT(r.capture_outside_time, r.fall_time);
+  EXPECT_LT(r.capture_margin_min, 0);
   // the record covers the whole duration; after the fall no qp is solved
   EXPECT_EQ(static_cast<int>(r.trajectory.rows.size()), 2500);
   EXPECT_LT(r.solves, 2500);
@@ -218,6 +249,14 @@ TEST(SimulationTest, LargestTorqueStandingIsTheHoldingTorques) {
   // standing the soles stay flat (tilt 7e-6 rad against the 0.02 threshold)
   EXPECT_EQ(r.first_tilt_time, -1);
   EXPECT_EQ(r.tilted_time, 0);
+  // and the capture point stays on the com, as far from the toe and heel edges as the com is
+  // (1 mm: the com moves by under 0.1 mm standing; the margins are 0.11 m ahead and behind)
+  EXPECT_EQ(r.capture_outside_time, -1);
+  Robot standing = Robot::Load(testing::HumanoidPath());
+  SupportMargins margins = ComputeSupportMargins(
+      standing.model(), standing.data(), standing.PoseQpos("upright"),
+      standing.BodyIds({"left_foot", "right_foot"}));
+  EXPECT_NEAR(r.capture_margin_min, std::min(margins.forward, margins.backward), 1e-3);
   const Eigen::VectorXd& tau0 = r.models[0].tau0;
   const double tau0_max = tau0.cwiseAbs().maxCoeff();
   // standing, the qp's torques stay within 0.2% of τ₀ (torque_optimization_test); 1% here
