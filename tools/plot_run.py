@@ -106,8 +106,16 @@ def main(out):
     save(fig, os.path.join(out, "forces.png"))
 
     fig, axes = plt.subplots(1, 2, figsize=(8, 3.2))
-    axes[0].plot(t, table["com_x"], label="com x")
-    axes[0].plot(t, table["com_y"], label="com y")
+    for axis, color in (("x", "C0"), ("y", "C1")):
+        axes[0].plot(t, table["com_" + axis], color=color, label="com " + axis)
+        if "xi_" + axis in table:  # the capture point c + dc/dt / omega
+            axes[0].plot(t, table["xi_" + axis], color=color, linestyle="--", linewidth=1,
+                         label="capture point " + axis)
+    outside = (summary_of(out).get("capture_point") or {}).get("first_outside_time")
+    if outside is not None:
+        axes[0].axvline(outside, color="k", linestyle=":", linewidth=1)
+        axes[0].text(outside, 0.92, " capture point\n outside", fontsize=7,
+                     transform=axes[0].get_xaxis_transform(), va="top")
     axes[0].set_ylabel("m")
     axes[1].plot(t, table["base_z"], label="base z")
     axes[1].plot(t, table["com_z"], label="com z")
