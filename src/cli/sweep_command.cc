@@ -65,8 +65,9 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
     for (const std::string& value : request->values) {
       filled.push_back(FillTemplate(request->assignment, value));
     }
-    std::printf("%-16s %-7s %-5s %8s %9s %9s %8s %9s %8s %7s\n", "value", "result", "fell",
-                "fall_s", "q_max", "final_q", "tilt", "com_err", "fidelity", "failed");
+    std::printf("%-16s %-7s %-5s %8s %8s %9s %9s %8s %9s %8s %7s\n", "value", "result", "fell",
+                "fall_s", "xi_out_s", "q_max", "final_q", "tilt", "com_err", "fidelity",
+                "failed");
     for (size_t i = 0; i < filled.size(); ++i) {
       RunRequest run;
       run.scenario = request->scenario;
@@ -80,14 +81,18 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
       run.out_suffix = "_sweep/" + FolderName(request->values[i]);
       const RunOutcome o = RunScenarioFile(run);
       const RunResult& r = o.result;
-      char fall[16] = "-", fidelity[16] = "-";  // no fall; no reduced motion to compare with
+      // "-": no fall; the capture point never left the support polygon; no reduced motion
+      char fall[16] = "-", outside[16] = "-", fidelity[16] = "-";
       if (r.fell) std::snprintf(fall, sizeof(fall), "%.3f", r.fall_time);
+      if (r.capture_outside_time >= 0) {
+        std::snprintf(outside, sizeof(outside), "%.3f", r.capture_outside_time);
+      }
       if (r.fidelity_overall >= 0) {
         std::snprintf(fidelity, sizeof(fidelity), "%.3f", r.fidelity_overall);
       }
-      std::printf("%-16s %-7s %-5s %8s %9.4g %9.4g %8.4f %9.4g %8s %7d\n",
+      std::printf("%-16s %-7s %-5s %8s %8s %9.4g %9.4g %8.4f %9.4g %8s %7d\n",
                   request->values[i].c_str(), o.passed ? "passed" : "FAILED",
-                  r.fell ? "yes" : "no", fall, r.q_max, r.final_q, r.foot_tilt_max,
+                  r.fell ? "yes" : "no", fall, outside, r.q_max, r.final_q, r.foot_tilt_max,
                   r.final_com_error, fidelity, r.failed_solves);
       std::fflush(stdout);
     }
