@@ -3,25 +3,17 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <memory>
-#include <optional>
-#include <set>
 #include <string>
 
-#include <Eigen/Geometry>
-
-#include "control/active_set_qp_solver.h"
 #include "control/balance_controller.h"
-#include "control/ipopt_qp_solver.h"
 #include "control/reduced_simulation.h"
 #include "model/error.h"
-#include "model/pose_ik.h"
 #include "model/robot.h"
 #include "model/support_polygon.h"
 #include "model/tangent.h"
-#include "scenario/controller_sequence.h"
 #include "scenario/measurements.h"
 #include "scenario/poses.h"
+#include "scenario/run_setup.h"
 #include "scenario/solver_check.h"
 
 namespace hbal {
@@ -30,18 +22,6 @@ namespace {
 double MicrosecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
       .count();
-}
-
-// errors found while running name the scenario line they come from
-[[noreturn]] void FailAt(const Scenario& scenario, int line, const std::string& message) {
-  // line 0: a node set by --set, with no place in the file
-  throw Error(scenario.path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
-}
-
-std::unique_ptr<QpSolver> MakeSolver(const std::string& name) {
-  if (name == "ipopt") return std::make_unique<IpoptQpSolver>();
-  if (name == "active_set") return std::make_unique<ActiveSetQpSolver>();
-  throw Error("unknown solver '" + name + "'");
 }
 
 // the record of a step without control: zero torques
@@ -62,112 +42,134 @@ double JointErrorSquared(const mjModel* m, const Eigen::VectorXd& qpos0, const m
       .squaredNorm();
 }
 
-}  // namespace
-
-RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
-  InstallMujocoErrorHandler();
-  std::optional<Robot> loaded;
+// the initial state: the scenario's pose at rest
+Eigen::VectorXd InitialPose(const Scenario& scenario, const Robot& robot) {
   try {
-    loaded.emplace(Robot::Load(scenario.robot));
-  } catch (const Error& e) {
-    throw Error(scenario.path + ": robot: " + e.what());
-  }
-  Robot& robot = *loaded;
-  const mjModel* m = robot.model();
-  if (m->njnt == 0 || m->jnt_type[0] != mjJNT_FREE) {
-    throw Error(scenario.robot + ": the robot needs a free joint as its first joint");
-  }
-  const int root_body = m->jnt_bodyid[0];
-  const double dt = m->opt.timestep;
-
-  RunResult result;
-  result.timestep = dt;
-  std::vector<BalanceController> controllers;
-  controllers.reserve(scenario.controllers.size());
-  std::vector<std::pair<std::string, Eigen::VectorXd>> poses;  // earlier nominal poses
-  std::vector<std::vector<int>> contact_sets;
-  std::set<int> feet;
-  int k_max = 0;
-  for (const ControllerSpec& spec : scenario.controllers) {
-    try {
-      DeriveOptions options;
-      options.contacts = spec.contacts;
-      options.order = spec.order;
-      options.method = spec.method == "analytic" ? TermsMethod::kAnalytic : TermsMethod::kSampled;
-      options.sampling = spec.sampling;
-      Eigen::VectorXd nominal = ResolvePose(robot, spec.nominal_pose, spec.contacts, poses);
-      result.models.push_back(DeriveReducedModel(robot, nominal, options));
-      poses.emplace_back(spec.name, nominal);
-      controllers.emplace_back(robot, result.models.back(), spec.parameters,
-                               MakeSolver(spec.solver));
-    } catch (const Error& e) {
-      FailAt(scenario, spec.line, "controller '" + spec.name + "': " + e.what());
-    }
-    contact_sets.push_back(result.models.back().contact_bodies);
-    for (int body : contact_sets.back()) feet.insert(body);
-    k_max = std::max(k_max, result.models.back().k);
-  }
-  std::optional<ControllerSequence> built;
-  try {
-    built.emplace(contact_sets, scenario.switching, dt);
-  } catch (const Error& e) {
-    FailAt(scenario, scenario.controllers.back().line, e.what());
-  }
-  ControllerSequence& sequence = *built;
-  std::vector<int> push_bodies;
-  for (const PushSpec& push : scenario.pushes) {
-    try {
-      push_bodies.push_back(robot.BodyId(push.body));
-    } catch (const Error& e) {
-      FailAt(scenario, push.line, e.what());
-    }
-  }
-  const std::vector<int> foot_list(feet.begin(), feet.end());
-  std::vector<int> tracked = foot_list;  // bodies whose forward motion is reported
-  for (const auto& [body, distance] : scenario.expect.forward_min) {
-    try {
-      const int id = robot.BodyId(body);
-      if (!feet.count(id)) tracked.push_back(id);
-    } catch (const Error& e) {
-      throw Error(scenario.path + ": expect: forward_min: " + e.what());
-    }
-  }
-  for (const std::string& body : scenario.expect.final_support) {
-    int id = -1;
-    try {
-      id = robot.BodyId(body);
-    } catch (const Error& e) {
-      throw Error(scenario.path + ": expect: final_support: " + e.what());
-    }
-    if (!feet.count(id)) {
-      throw Error(scenario.path + ": expect: final_support: '" + body +
-                  "' is no controller's contact body");
-    }
-  }
-
-  // the initial state: the pose at rest
-  MjDataPtr data = robot.MakeData();
-  mjData* d = data.get();
-  Eigen::VectorXd initial;
-  try {
-    initial = ResolvePose(robot, scenario.initial_pose, scenario.controllers[0].contacts, {});
+    return ResolvePose(robot, scenario.initial_pose, scenario.controllers[0].contacts, {});
   } catch (const Error& e) {
     FailAt(scenario, std::max(1, scenario.initial_pose.line),
            std::string("initial_pose: ") + e.what());
   }
+}
+
+// the full robot's q against the reduced model's, over the controlled run of the first controller
+class FidelityMeter {
+ public:
+  explicit FidelityMeter(int k) : sum_(Eigen::VectorXd::Zero(k)) {}
+  void Add(const Eigen::VectorXd& q_full, const Eigen::VectorXd& q_reduced) {
+    const Eigen::VectorXd difference = q_full - q_reduced;
+    sum_ += difference.cwiseAbs2();
+    difference_sum_ += difference.squaredNorm();
+    reduced_norm_max_ = std::max(reduced_norm_max_, q_reduced.norm());
+    ++steps_;
+  }
+  // undefined when the reduced model never moves (a push it does not see, from rest)
+  void Report(RunResult* result) const {
+    if (steps_ == 0 || reduced_norm_max_ <= 1e-9) return;
+    result->fidelity = (sum_ / steps_).cwiseSqrt() / reduced_norm_max_;
+    result->fidelity_overall = std::sqrt(difference_sum_ / steps_) / reduced_norm_max_;
+  }
+
+ private:
+  Eigen::VectorXd sum_;
+  double difference_sum_ = 0, reduced_norm_max_ = 0;
+  long steps_ = 0;
+};
+
+// the largest |τ| applied, its actuator and time
+void RecordTorque(const mjModel* m, const Eigen::VectorXd& tau, double time, RunResult* result) {
+  int actuator = 0;
+  const double tau_max = tau.cwiseAbs().maxCoeff(&actuator);
+  if (tau_max > result->torque_max) {
+    result->torque_max = tau_max;
+    result->torque_max_actuator = ObjectName(m, mjOBJ_ACTUATOR, actuator, "actuator");
+    result->torque_max_time = time;
+  }
+}
+
+void RecordCapturePoint(const CapturePoint& capture, double time, bool first,
+                        RunResult* result) {
+  if (first || capture.margin < result->capture_margin_min) {
+    result->capture_margin_min = capture.margin;
+    result->capture_margin_min_time = time;
+  }
+  if (capture.margin < 0 && result->capture_outside_time < 0) {
+    result->capture_outside_time = time;
+  }
+}
+
+// the largest sole tilt of the running controller's contacts, and how long one was over the
+// threshold
+void RecordTilt(const mjData* d, const std::vector<int>& contacts, double threshold,
+                double time, double dt, RunResult* result) {
+  bool tilted = false;
+  for (int body : contacts) {
+    const double tilt = std::acos(std::clamp(d->xmat[9 * body + 8], -1.0, 1.0));
+    result->foot_tilt_max = std::max(result->foot_tilt_max, tilt);
+    tilted = tilted || tilt > threshold;
+  }
+  if (tilted) result->tilted_time += dt;
+  if (tilted && result->first_tilt_time < 0) result->first_tilt_time = time;
+}
+
+// where the run ended against the last controller's nominal pose, and how far bodies moved
+void RecordEnd(const RunSetup& setup, mjData* d, const std::vector<double>& start_x,
+               const FootForces& forces, RunResult* result) {
+  const mjModel* m = setup.robot.model();
+  const ReducedModel& last = result->models.back();
+  MjDataPtr nominal = setup.robot.MakeData();
+  mju_copy(nominal->qpos, last.qpos0.data(), m->nq);
+  mj_kinematics(m, nominal.get());
+  mj_comPos(m, nominal.get());
+  mj_kinematics(m, d);
+  mj_comPos(m, d);
+  result->final_com_error = (Eigen::Map<const Eigen::Vector3d>(d->subtree_com) -
+                             Eigen::Map<const Eigen::Vector3d>(nominal->subtree_com))
+                                .norm();
+  const Eigen::VectorXd error =
+      PoseDifference(m, last.qpos0, Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq));
+  result->final_joint_error = error.tail(m->nv - 6).cwiseAbs().maxCoeff();
+  for (size_t i = 0; i < setup.tracked.size(); ++i) {
+    const int body = setup.tracked[i];
+    result->forward_motion.emplace_back(setup.robot.BodyName(body),
+                                        d->xpos[3 * body] - start_x[i]);
+  }
+  for (size_t b = 0; b < setup.foot_list.size() && b < forces.fz.size(); ++b) {
+    result->final_fz.emplace_back(setup.robot.BodyName(setup.foot_list[b]), forces.fz[b]);
+  }
+}
+
+}  // namespace
+
+RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
+  RunSetup setup = BuildRunSetup(scenario);
+  const Robot& robot = setup.robot;
+  const mjModel* m = robot.model();
+  const double dt = m->opt.timestep;
+  const std::vector<int>& foot_list = setup.foot_list;
+  ControllerSequence& sequence = *setup.sequence;
+  std::vector<BalanceController>& controllers = setup.controllers;
+
+  RunResult result;
+  result.timestep = dt;
+  result.models = setup.models;
+  MjDataPtr data = robot.MakeData();
+  mjData* d = data.get();
+  const Eigen::VectorXd initial = InitialPose(scenario, robot);
   result.push_bounds =
-      PushBounds(robot, initial, contact_sets[0], scenario.pushes, push_bodies);
+      PushBounds(robot, initial, setup.contact_sets[0], scenario.pushes, setup.push_bodies);
   {
     MjDataPtr scratch = robot.MakeData();
     result.capture_omega =
-        ComputeSupportMargins(m, scratch.get(), initial, contact_sets[0]).lipm_omega;
+        ComputeSupportMargins(m, scratch.get(), initial, setup.contact_sets[0]).lipm_omega;
   }
   mju_copy(d->qpos, initial.data(), m->nq);
   mju_zero(d->qvel, m->nv);
   mj_forward(m, d);
-  const double minimum_height = scenario.fall_height_fraction * d->xpos[3 * root_body + 2];
+  const double minimum_height =
+      scenario.fall_height_fraction * d->xpos[3 * setup.root_body + 2];
   std::vector<double> start_x;
-  for (int body : tracked) start_x.push_back(d->xpos[3 * body]);
+  for (int body : setup.tracked) start_x.push_back(d->xpos[3 * body]);
 
   int active = 0;
   BalanceController* controller = &controllers[0];
@@ -175,6 +177,7 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   for (BalanceController& c : controllers) c.set_qp_log(callbacks.qp_log);
   SolverCheck solver_check(&MakeSolver, scenario.solver_check, dt);
   std::vector<LoggedQp> check_log;  // the checked step's problem, without callbacks.qp_log
+  // the reduced model under the first controller's lqr and observer, from the same start
   const ReducedModel& first_model = controller->model();
   const ControllerSpec& first = scenario.controllers[0];
   ReducedSimulation reduced(first_model.A, first_model.B, controller->lqr(), dt,
@@ -185,13 +188,11 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
         first_model.U.transpose() * Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv);
     reduced.Reset(x0);
   }
-  Eigen::VectorXd fidelity_sum = Eigen::VectorXd::Zero(first_model.k);
-  double reduced_norm_max = 0, difference_sum = 0;
-  long fidelity_steps = 0;
+  FidelityMeter fidelity(first_model.k);
   result.solver = first.solver;
 
   Trajectory& trajectory = result.trajectory;
-  trajectory.columns = TrajectoryColumns(robot, k_max, foot_list);
+  trajectory.columns = TrajectoryColumns(robot, setup.k_max, foot_list);
   const long steps = std::lround(scenario.duration / dt);
   const int progress_every = std::max(1, static_cast<int>(std::lround(0.1 / dt)));
   trajectory.rows.reserve(steps);
@@ -221,7 +222,8 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     ControlStep control = controlled ? controller->Step(d) : PassiveStep(m, d, model);
     if (checked && !callbacks.qp_log) controller->set_qp_log(nullptr);
     mju_copy(d->ctrl, control.tau.data(), m->nu);
-    std::vector<PushArrow> arrows = ApplyPushes(m, d, scenario.pushes, push_bodies, time);
+    std::vector<PushArrow> arrows =
+        ApplyPushes(m, d, scenario.pushes, setup.push_bodies, time);
     auto step2_start = std::chrono::steady_clock::now();
     mj_step2(m, d);
     result.timing.step_us.push_back(step1_us + MicrosecondsSince(step2_start));
@@ -236,13 +238,7 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     wall_us += MicrosecondsSince(start);
     if (controlled) {
       RecordJointLimits(m, d, time, dt, &result.joint_limits);
-      int actuator = 0;
-      const double tau_max = control.tau.cwiseAbs().maxCoeff(&actuator);
-      if (tau_max > result.torque_max) {
-        result.torque_max = tau_max;
-        result.torque_max_actuator = ObjectName(m, mjOBJ_ACTUATOR, actuator, "actuator");
-        result.torque_max_time = time;
-      }
+      RecordTorque(m, control.tau, time, &result);
     }
     if (checked) {
       const std::vector<LoggedQp>& log = callbacks.qp_log ? *callbacks.qp_log : check_log;
@@ -260,87 +256,40 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
       break;
     }
 
-    // the record of `time`: mj_step2 left the kinematics and contact forces of that state
-    std::vector<double> row;
-    row.reserve(trajectory.columns.size());
-    row.push_back(time);
-    row.push_back(active);
-    AppendPadded(&row, control.y, k_max);
-    // the reduced model's q at `time`, then one period on; only until the first switch
-    const bool compared = controlled && active == 0;
+    // the record of `time`: mj_step2 left the kinematics and contact forces of that state.
+    // the reduced model runs one period on; it is compared only until the first switch
+    RowInputs row;
     if (active == 0) {
-      const Eigen::VectorXd q_reduced = reduced.state().head(first_model.k);
-      AppendPadded(&row, q_reduced, k_max);
+      row.q_reduced = reduced.state().head(first_model.k);
       reduced.Step();
-      if (compared) {
-        const Eigen::VectorXd difference = control.y - q_reduced;
-        fidelity_sum += difference.cwiseAbs2();
-        difference_sum += difference.squaredNorm();
-        reduced_norm_max = std::max(reduced_norm_max, q_reduced.norm());
-        ++fidelity_steps;
-      }
-    } else {
-      AppendPadded(&row, Eigen::VectorXd(), k_max);
+      if (controlled) fidelity.Add(control.y, row.q_reduced);
     }
-    AppendPadded(&row, control.x_hat.head(model.k), k_max);
-    AppendPadded(&row, control.x_hat.tail(model.k), k_max);
-    AppendPadded(&row, control.u_star, k_max);
-    AppendPadded(&row, control.u_applied, k_max);
-    row.insert(row.end(), d->xpos + 3 * root_body, d->xpos + 3 * root_body + 3);
-    row.insert(row.end(), d->xquat + 4 * root_body, d->xquat + 4 * root_body + 4);
-    row.insert(row.end(), d->subtree_com, d->subtree_com + 3);
     const CapturePoint capture =
         MeasureCapturePoint(m, d, model.contact_bodies, result.capture_omega);
-    row.insert(row.end(), {capture.xi.x(), capture.xi.y()});
-    if (controlled) {
-      if (step == 0 || capture.margin < result.capture_margin_min) {
-        result.capture_margin_min = capture.margin;
-        result.capture_margin_min_time = time;
-      }
-      if (capture.margin < 0 && result.capture_outside_time < 0) {
-        result.capture_outside_time = time;
-      }
-    }
+    if (controlled) RecordCapturePoint(capture, time, step == 0, &result);
     forces = MeasureFootForces(m, d, foot_list);
-    for (size_t b = 0; b < foot_list.size(); ++b) {
-      row.insert(row.end(), {forces.fz[b], forces.cop[b].x(), forces.cop[b].y()});
-      row.insert(row.end(), d->xpos + 3 * foot_list[b], d->xpos + 3 * foot_list[b] + 3);
-      // what the qp expected of this foot, NaN if it is not a contact of the running controller
-      const auto& contacts = model.contact_bodies;
-      const auto it = std::find(contacts.begin(), contacts.end(), foot_list[b]);
-      const int c = static_cast<int>(it - contacts.begin());
-      if (controlled && it != contacts.end() && c < control.expected_fz.size()) {
-        row.insert(row.end(), {control.expected_fz[c], control.expected_cop(c, 0),
-                               control.expected_cop(c, 1)});
-      } else {
-        row.insert(row.end(), 3, std::nan(""));
-      }
-    }
-    Eigen::Vector3d push_total = Eigen::Vector3d::Zero();
-    for (const PushArrow& arrow : arrows) push_total += arrow.force;
-    row.insert(row.end(), push_total.data(), push_total.data() + 3);
-    row.push_back(controlled ? static_cast<double>(control.status) : -1.0);  // -1: off
-    row.insert(row.end(), theta.begin(), theta.end());
-    row.insert(row.end(), control.tau.begin(), control.tau.end());
-    trajectory.rows.push_back(std::move(row));
+    row.time = time;
+    row.controller = active;
+    row.controlled = controlled;
+    row.control = &control;
+    row.contacts = &model.contact_bodies;
+    row.capture_point = capture.xi;
+    row.forces = &forces;
+    for (const PushArrow& arrow : arrows) row.push += arrow.force;
+    row.theta = &theta;
+    trajectory.rows.push_back(TrajectoryRow(d, setup.root_body, setup.k_max, foot_list, row));
 
     const double q_norm = control.y.norm();
     result.q_max = std::max(result.q_max, q_norm);
     result.final_q = q_norm;
-    bool tilted = false;
-    for (int body : model.contact_bodies) {
-      const double tilt = std::acos(std::clamp(d->xmat[9 * body + 8], -1.0, 1.0));
-      result.foot_tilt_max = std::max(result.foot_tilt_max, tilt);
-      tilted = tilted || tilt > scenario.expect.tilt_threshold;
-    }
-    if (tilted) result.tilted_time += dt;
-    if (tilted && result.first_tilt_time < 0) result.first_tilt_time = time;
+    RecordTilt(d, model.contact_bodies, scenario.expect.tilt_threshold, time, dt, &result);
     if (callbacks.on_step) callbacks.on_step(time, m, d, arrows);
 
     const bool diverged = !Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq).allFinite();
     if (!result.fell) {
-      std::string reason = diverged ? "the simulation diverged"
-                                    : FallReason(m, d, feet, root_body, minimum_height);
+      std::string reason = diverged
+                               ? "the simulation diverged"
+                               : FallReason(m, d, setup.feet, setup.root_body, minimum_height);
       if (!reason.empty()) {
         result.fell = true;
         result.fall_time = time;
@@ -368,35 +317,8 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   }
   result.switches = sequence.switches();
   for (const BalanceController& c : controllers) result.failed_solves += c.failed_solves();
-  // undefined when the reduced model never moves (a push it does not see, from rest)
-  if (fidelity_steps > 0 && reduced_norm_max > 1e-9) {
-    const Eigen::VectorXd rms = (fidelity_sum / fidelity_steps).cwiseSqrt();
-    result.fidelity = rms / reduced_norm_max;
-    result.fidelity_overall = std::sqrt(difference_sum / fidelity_steps) / reduced_norm_max;
-  }
-  // where it ended against the last controller's nominal pose
-  const ReducedModel& last = result.models.back();
-  MjDataPtr nominal = robot.MakeData();
-  mju_copy(nominal->qpos, last.qpos0.data(), m->nq);
-  mj_kinematics(m, nominal.get());
-  mj_comPos(m, nominal.get());
-  if (result.simulated > 0) {
-    mj_kinematics(m, d);
-    mj_comPos(m, d);
-    result.final_com_error = (Eigen::Map<const Eigen::Vector3d>(d->subtree_com) -
-                              Eigen::Map<const Eigen::Vector3d>(nominal->subtree_com))
-                                 .norm();
-    const Eigen::VectorXd error =
-        PoseDifference(m, last.qpos0, Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq));
-    result.final_joint_error = error.tail(m->nv - 6).cwiseAbs().maxCoeff();
-    for (size_t i = 0; i < tracked.size(); ++i) {
-      result.forward_motion.emplace_back(robot.BodyName(tracked[i]),
-                                         d->xpos[3 * tracked[i]] - start_x[i]);
-    }
-    for (size_t b = 0; b < foot_list.size() && b < forces.fz.size(); ++b) {
-      result.final_fz.emplace_back(robot.BodyName(foot_list[b]), forces.fz[b]);
-    }
-  }
+  fidelity.Report(&result);
+  if (result.simulated > 0) RecordEnd(setup, d, start_x, forces, &result);
   result.timing.wall_seconds = wall_us * 1e-6;
   result.solver_check = solver_check.result();
   return result;

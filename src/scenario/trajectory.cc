@@ -42,6 +42,44 @@ std::vector<std::string> TrajectoryColumns(const Robot& robot, int k,
   return columns;
 }
 
+std::vector<double> TrajectoryRow(const mjData* d, int root_body, int k,
+                                  const std::vector<int>& foot_list, const RowInputs& in) {
+  const ControlStep& control = *in.control;
+  std::vector<double> row;
+  row.push_back(in.time);
+  row.push_back(in.controller);
+  AppendPadded(&row, control.y, k);
+  AppendPadded(&row, in.q_reduced, k);
+  const int own_k = control.y.size();
+  AppendPadded(&row, control.x_hat.head(own_k), k);
+  AppendPadded(&row, control.x_hat.tail(own_k), k);
+  AppendPadded(&row, control.u_star, k);
+  AppendPadded(&row, control.u_applied, k);
+  row.insert(row.end(), d->xpos + 3 * root_body, d->xpos + 3 * root_body + 3);
+  row.insert(row.end(), d->xquat + 4 * root_body, d->xquat + 4 * root_body + 4);
+  row.insert(row.end(), d->subtree_com, d->subtree_com + 3);
+  row.insert(row.end(), {in.capture_point.x(), in.capture_point.y()});
+  const FootForces& forces = *in.forces;
+  for (size_t b = 0; b < foot_list.size(); ++b) {
+    row.insert(row.end(), {forces.fz[b], forces.cop[b].x(), forces.cop[b].y()});
+    row.insert(row.end(), d->xpos + 3 * foot_list[b], d->xpos + 3 * foot_list[b] + 3);
+    // what the qp expected of this foot, NaN if it is not a contact of the running controller
+    const auto it = std::find(in.contacts->begin(), in.contacts->end(), foot_list[b]);
+    const int c = static_cast<int>(it - in.contacts->begin());
+    if (in.controlled && it != in.contacts->end() && c < control.expected_fz.size()) {
+      row.insert(row.end(), {control.expected_fz[c], control.expected_cop(c, 0),
+                             control.expected_cop(c, 1)});
+    } else {
+      row.insert(row.end(), 3, std::nan(""));
+    }
+  }
+  row.insert(row.end(), in.push.data(), in.push.data() + 3);
+  row.push_back(in.controlled ? static_cast<double>(control.status) : -1.0);  // -1: off
+  row.insert(row.end(), in.theta->begin(), in.theta->end());
+  row.insert(row.end(), control.tau.data(), control.tau.data() + control.tau.size());
+  return row;
+}
+
 std::vector<int> HingeJoints(const mjModel* m) {
   std::vector<int> joints;
   for (int j = 0; j < m->njnt; ++j) {

@@ -7,7 +7,9 @@
 
 #include <Eigen/Core>
 
+#include "control/balance_controller.h"
 #include "model/robot.h"
+#include "scenario/measurements.h"
 
 namespace hbal {
 
@@ -20,6 +22,25 @@ struct Trajectory {
 // the columns of a run with up to k modes and these feet (README, "What a run writes")
 std::vector<std::string> TrajectoryColumns(const Robot& robot, int k,
                                            const std::vector<int>& foot_list);
+
+// what a row holds besides mujoco's state at its time
+struct RowInputs {
+  double time = 0;
+  int controller = 0;                      // index of the running one
+  bool controlled = false;                 // false after a fall
+  const ControlStep* control = nullptr;    // its step, or the passive one
+  Eigen::VectorXd q_reduced;               // the reduced model's q; empty after the first switch
+  const std::vector<int>* contacts = nullptr;  // the running controller's contact bodies
+  Eigen::Vector2d capture_point = Eigen::Vector2d::Zero();
+  const FootForces* forces = nullptr;      // of foot_list, measured at `time`
+  Eigen::Vector3d push = Eigen::Vector3d::Zero();  // the pushes' total force, N
+  const std::vector<double>* theta = nullptr;      // the hinges' angles at `time`
+};
+
+// one row of TrajectoryColumns(robot, k, foot_list), in its order; d holds the kinematics of
+// the state at in.time (after mj_step2)
+std::vector<double> TrajectoryRow(const mjData* d, int root_body, int k,
+                                  const std::vector<int>& foot_list, const RowInputs& in);
 
 // the hinge and slide joints, in model order: a `theta_<name>` column each
 std::vector<int> HingeJoints(const mjModel* m);

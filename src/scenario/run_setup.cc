@@ -1,0 +1,112 @@
+#include "scenario/run_setup.h"
+
+#include <algorithm>
+
+#include "control/active_set_qp_solver.h"
+#include "control/ipopt_qp_solver.h"
+#include "model/error.h"
+#include "scenario/poses.h"
+
+namespace hbal {
+namespace {
+
+Robot LoadRobot(const Scenario& scenario) {
+  try {
+    return Robot::Load(scenario.robot);
+  } catch (const Error& e) {
+    throw Error(scenario.path + ": robot: " + e.what());
+  }
+}
+
+// a controller per spec, each on the model derived at its nominal pose (which may name an
+// earlier controller's)
+void BuildControllers(const Scenario& scenario, RunSetup* setup) {
+  const Robot& robot = setup->robot;
+  setup->controllers.reserve(scenario.controllers.size());
+  std::vector<std::pair<std::string, Eigen::VectorXd>> poses;  // earlier nominal poses
+  for (const ControllerSpec& spec : scenario.controllers) {
+    try {
+      DeriveOptions options;
+      options.contacts = spec.contacts;
+      options.order = spec.order;
+      options.method = spec.method == "analytic" ? TermsMethod::kAnalytic : TermsMethod::kSampled;
+      options.sampling = spec.sampling;
+      Eigen::VectorXd nominal = ResolvePose(robot, spec.nominal_pose, spec.contacts, poses);
+      setup->models.push_back(DeriveReducedModel(robot, nominal, options));
+      poses.emplace_back(spec.name, nominal);
+      setup->controllers.emplace_back(robot, setup->models.back(), spec.parameters,
+                                      MakeSolver(spec.solver));
+    } catch (const Error& e) {
+      FailAt(scenario, spec.line, "controller '" + spec.name + "': " + e.what());
+    }
+    setup->contact_sets.push_back(setup->models.back().contact_bodies);
+    for (int body : setup->contact_sets.back()) setup->feet.insert(body);
+    setup->k_max = std::max(setup->k_max, setup->models.back().k);
+  }
+  try {
+    setup->sequence.emplace(setup->contact_sets, scenario.switching, robot.model()->opt.timestep);
+  } catch (const Error& e) {
+    FailAt(scenario, scenario.controllers.back().line, e.what());
+  }
+}
+
+// the pushed bodies and the bodies the expectations name
+void ResolveBodies(const Scenario& scenario, RunSetup* setup) {
+  const Robot& robot = setup->robot;
+  for (const PushSpec& push : scenario.pushes) {
+    try {
+      setup->push_bodies.push_back(robot.BodyId(push.body));
+    } catch (const Error& e) {
+      FailAt(scenario, push.line, e.what());
+    }
+  }
+  setup->foot_list.assign(setup->feet.begin(), setup->feet.end());
+  setup->tracked = setup->foot_list;
+  for (const auto& [body, distance] : scenario.expect.forward_min) {
+    try {
+      const int id = robot.BodyId(body);
+      if (!setup->feet.count(id)) setup->tracked.push_back(id);
+    } catch (const Error& e) {
+      throw Error(scenario.path + ": expect: forward_min: " + e.what());
+    }
+  }
+  for (const std::string& body : scenario.expect.final_support) {
+    int id = -1;
+    try {
+      id = robot.BodyId(body);
+    } catch (const Error& e) {
+      throw Error(scenario.path + ": expect: final_support: " + e.what());
+    }
+    if (!setup->feet.count(id)) {
+      throw Error(scenario.path + ": expect: final_support: '" + body +
+                  "' is no controller's contact body");
+    }
+  }
+}
+
+}  // namespace
+
+void FailAt(const Scenario& scenario, int line, const std::string& message) {
+  throw Error(scenario.path + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
+}
+
+std::unique_ptr<QpSolver> MakeSolver(const std::string& name) {
+  if (name == "ipopt") return std::make_unique<IpoptQpSolver>();
+  if (name == "active_set") return std::make_unique<ActiveSetQpSolver>();
+  throw Error("unknown solver '" + name + "'");
+}
+
+RunSetup BuildRunSetup(const Scenario& scenario) {
+  InstallMujocoErrorHandler();
+  RunSetup setup(LoadRobot(scenario));
+  const mjModel* m = setup.robot.model();
+  if (m->njnt == 0 || m->jnt_type[0] != mjJNT_FREE) {
+    throw Error(scenario.robot + ": the robot needs a free joint as its first joint");
+  }
+  setup.root_body = m->jnt_bodyid[0];
+  BuildControllers(scenario, &setup);
+  ResolveBodies(scenario, &setup);
+  return setup;
+}
+
+}  // namespace hbal

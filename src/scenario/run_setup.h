@@ -1,0 +1,49 @@
+// what a run builds from its scenario before the first step: the robot, a controller per spec
+// on its reduced model, and the bodies the scenario names, each checked with an error that
+// names the scenario's file and line.
+#ifndef HBAL_SCENARIO_RUN_SETUP_H_
+#define HBAL_SCENARIO_RUN_SETUP_H_
+
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "control/balance_controller.h"
+#include "control/qp.h"
+#include "model/robot.h"
+#include "reduction/reduced_model.h"
+#include "scenario/controller_sequence.h"
+#include "scenario/scenario.h"
+
+namespace hbal {
+
+struct RunSetup {
+  explicit RunSetup(Robot loaded) : robot(std::move(loaded)) {}
+
+  Robot robot;
+  int root_body = -1;                          // the free joint's body
+  std::vector<ReducedModel> models;            // one per controller, in order
+  std::vector<BalanceController> controllers;  // on those models
+  std::vector<std::vector<int>> contact_sets;  // each controller's contact bodies
+  std::set<int> feet;                          // every controller's contact bodies
+  std::vector<int> foot_list;                  // the same, in id order
+  std::vector<int> tracked;                    // feet, then bodies named in expect.forward_min
+  std::vector<int> push_bodies;                // one per push
+  int k_max = 0;                               // the largest order
+  std::optional<ControllerSequence> sequence;
+};
+
+// throws Error naming the scenario file and line for names and orders the robot lacks
+RunSetup BuildRunSetup(const Scenario& scenario);
+
+// a torque optimisation backend by name: "active_set" or "ipopt"
+std::unique_ptr<QpSolver> MakeSolver(const std::string& name);
+
+// an error found while running, at a scenario line (0: a node set by --set, with no place)
+[[noreturn]] void FailAt(const Scenario& scenario, int line, const std::string& message);
+
+}  // namespace hbal
+
+#endif  // HBAL_SCENARIO_RUN_SETUP_H_
