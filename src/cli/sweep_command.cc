@@ -54,12 +54,21 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
                     "KEY=TEMPLATE, {} standing for each value, e.g. "
                     "'pushes.0.force=[{}, 0, 0]'")
       ->required();
-  sweep->add_option("values", request->values, "the values, in order")->required();
+  // the values are the arguments left over, one each: a CLI11 vector option would split a YAML
+  // list such as [1, 2] into its items
+  sweep->allow_extras();
+  sweep->footer("VALUES: the values, in order, one argument each");
   sweep->add_option("--set", request->overrides, "KEY=VALUE set in every run first, as for run")
-      ->allow_extra_args(false);
+      ->allow_extra_args(false)
+      ->expected(1, 1 << 20);
   sweep->add_option("--out-root", request->out_root,
                     "run i goes to OUT_ROOT/NAME_sweep/VALUE (default renders)");
-  sweep->callback([request, exit_code] {
+  sweep->callback([sweep, request, exit_code] {
+    request->values = sweep->remaining();
+    if (request->values.empty()) throw Error("sweep: no values to set");
+    for (const std::string& value : request->values) {
+      if (value.rfind("--", 0) == 0) throw Error("sweep: unknown option '" + value + "'");
+    }
     // every assignment is checked before the first run
     std::vector<std::string> filled;
     for (const std::string& value : request->values) {

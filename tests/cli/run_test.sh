@@ -114,6 +114,17 @@ check "sweep's first row is 1, passed" grep -Eq '^1 +passed' "$tmp/sweep.log"
 check "sweep's second row is 1e-9, failed" grep -Eq '^1e-9 +FAILED' "$tmp/sweep.log"
 check "sweep wrote a folder per value" test -s "$tmp/sweep/strict_sweep/1/summary.json" -a \
   -s "$tmp/sweep/strict_sweep/1e-9/summary.json"
+# a yaml list as one value stays whole: one run with the force [100, 0, 0]
+"$hbal" sweep "$tmp/strict.yaml" 'pushes.0.force={}' '[100,0,0]' --set duration=0.15 \
+  --out-root "$tmp/sweep_list" > "$tmp/sweep_list.log" 2>&1
+check "sweep keeps a list value whole" grep -Eq '^\[100,0,0\] +FAILED' "$tmp/sweep_list.log"
+check "sweep ran the list value once" \
+  python3 -c "import glob, sys; sys.exit(len(glob.glob('$tmp/sweep_list/strict_sweep/*/summary.json')) != 1)"
+err=$("$hbal" sweep "$tmp/strict.yaml" 'expect.q_max={}' 1 --sett x --out-root "$tmp/sweep_bad" \
+  2>&1 >/dev/null)
+code=$?
+check "sweep with a misspelt option exits 1 with one line naming it ($err)" \
+  test $code -eq 1 -a -n "$(grep -F -- "--sett" <<<"$err")"
 err=$("$hbal" sweep "$tmp/strict.yaml" 'expect.q_max=1' 1 2 --out-root "$tmp/sweep_bad" \
   2>&1 >/dev/null)
 code=$?
