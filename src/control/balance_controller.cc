@@ -2,9 +2,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include "model/constrained_dynamics.h"
+#include "model/error.h"
 #include "model/sole.h"
 #include "model/tangent.h"
 
@@ -26,17 +29,28 @@ TorqueWeights WeightsOf(const ControlParameters& p) {
   return weights;
 }
 
+// a diagonal of k entries: the per-mode list, or the scalar k times
+Eigen::VectorXd PerMode(const char* key, double scalar, const std::vector<double>& per_mode,
+                        int k) {
+  if (per_mode.empty()) return Eigen::VectorXd::Constant(k, scalar);
+  if (static_cast<int>(per_mode.size()) != k) {
+    throw Error(std::string("'") + key + "' lists " + std::to_string(per_mode.size()) +
+                " weights for a model of order " + std::to_string(k));
+  }
+  return Eigen::Map<const Eigen::VectorXd>(per_mode.data(), k);
+}
+
 }  // namespace
 
 Eigen::MatrixXd LqrStateWeight(const ControlParameters& parameters, int k) {
   Eigen::VectorXd diagonal(2 * k);
-  diagonal << Eigen::VectorXd::Constant(k, parameters.q_weight),
-      Eigen::VectorXd::Constant(k, parameters.qdot_weight);
+  diagonal << PerMode("q_weight", parameters.q_weight, parameters.q_weights, k),
+      PerMode("qdot_weight", parameters.qdot_weight, parameters.qdot_weights, k);
   return diagonal.asDiagonal();
 }
 
 Eigen::MatrixXd LqrInputWeight(const ControlParameters& parameters, int k) {
-  return Eigen::MatrixXd::Identity(k, k) * parameters.r_weight;
+  return PerMode("r_weight", parameters.r_weight, parameters.r_weights, k).asDiagonal();
 }
 
 BalanceController::BalanceController(const Robot& robot, const ReducedModel& model,

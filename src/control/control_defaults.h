@@ -3,6 +3,7 @@
 #define HBAL_CONTROL_CONTROL_DEFAULTS_H_
 
 #include <limits>
+#include <vector>
 
 namespace hbal {
 
@@ -10,6 +11,8 @@ struct ControlParameters {
   double q_weight = 100;         // Q diagonal for q
   double qdot_weight = 1e-3;     // Q diagonal for q̇
   double r_weight = 1e-2;        // R diagonal
+  // per mode, one entry each, in place of the scalar above when not empty
+  std::vector<double> q_weights, qdot_weights, r_weights;
   double kp = 16;                // eq. (31), 1/s²
   double kd = 8;                 // eq. (31), 1/s
   double w_u = 1;                // W_u, eq. (30)

@@ -137,10 +137,33 @@ PoseRef ReadPose(const YAML::Node& node, const std::string& file, const std::str
   return pose;
 }
 
-ControlParameters ReadParameters(MapReader& r, ControlParameters p) {
-  r.ReadNonNegative("q_weight", &p.q_weight);
-  r.ReadNonNegative("qdot_weight", &p.qdot_weight);
-  r.ReadPositive("r_weight", &p.r_weight);
+// an lqr weight: one number for every mode, or a list of `order` numbers, one per mode
+void ReadWeight(MapReader& r, const std::string& key, bool positive, int order, double* scalar,
+                std::vector<double>* per_mode) {
+  if (!r.Has(key)) return;
+  const YAML::Node node = r.Get(key);
+  const std::string rule = positive ? "positive" : "not negative";
+  auto check = [&](const YAML::Node& at, double value) {
+    if (positive ? !(value > 0) : value < 0) r.Fail(at, "'" + key + "' must be " + rule);
+    return value;
+  };
+  if (!node.IsSequence()) {
+    *scalar = check(node, r.Number(node, key));
+    per_mode->clear();
+    return;
+  }
+  if (static_cast<int>(node.size()) != order) {
+    r.Fail(node, "'" + key + "' lists " + std::to_string(node.size()) +
+                     " weights; the controller's order is " + std::to_string(order));
+  }
+  per_mode->clear();
+  for (const YAML::Node& item : node) per_mode->push_back(check(item, r.Number(item, key)));
+}
+
+ControlParameters ReadParameters(MapReader& r, int order, ControlParameters p) {
+  ReadWeight(r, "q_weight", false, order, &p.q_weight, &p.q_weights);
+  ReadWeight(r, "qdot_weight", false, order, &p.qdot_weight, &p.qdot_weights);
+  ReadWeight(r, "r_weight", true, order, &p.r_weight, &p.r_weights);
   r.ReadNonNegative("kp", &p.kp);
   r.ReadNonNegative("kd", &p.kd);
   r.ReadNonNegative("w_u", &p.w_u);
@@ -190,7 +213,7 @@ ControllerSpec ReadController(const YAML::Node& node, const std::string& file) {
     if (seed < 0) r.Fail(r.Get("seed"), "'seed' must not be negative");
     spec.sampling.seed = static_cast<uint64_t>(seed);
   }
-  spec.parameters = ReadParameters(r, spec.parameters);
+  spec.parameters = ReadParameters(r, spec.order, spec.parameters);
   r.RejectUnknownKeys();
   return spec;
 }

@@ -122,6 +122,11 @@ INSTANTIATE_TEST_SUITE_P(
                    "unknown key 'gravity'", 5},
         BrokenCase{"unknown_controller_key", "    order: 2", "    order: 2\n    gain: 3",
                    "unknown key 'gain'", 10},
+        BrokenCase{"q_weight_wrong_length", "    order: 2",
+                   "    order: 2\n    q_weight: [100, 100, 100]",
+                   "'q_weight' lists 3 weights; the controller's order is 2", 10},
+        BrokenCase{"r_weight_zero_entry", "    order: 2", "    order: 2\n    r_weight: [1e-2, 0]",
+                   "'r_weight' must be positive", 10},
         BrokenCase{"order_not_integer", "    order: 2", "    order: two",
                    "'order' must be an integer", 9},
         BrokenCase{"nan_force", "force: [200, 0, 0]", "force: [.nan, 0, 0]",
@@ -177,6 +182,18 @@ INSTANTIATE_TEST_SUITE_P(
                    "  - {name: right, contacts: [right_foot], order: 2}",
                    "controllers 2 and 3 both lift and land", 11, true}),
     [](const ::testing::TestParamInfo<BrokenCase>& info) { return std::string(info.param.name); });
+
+TEST(ScenarioLoaderTest, LqrWeightsAreANumberOrOnePerMode) {
+  Scenario s = LoadScenario(WriteScenario(
+      "per_mode", Replace(kValid, "    order: 2",
+                          "    order: 2\n    q_weight: [100, 1e4]\n    r_weight: 1e-3")));
+  const ControlParameters& p = s.controllers[0].parameters;
+  EXPECT_EQ(p.q_weights, (std::vector<double>{100, 1e4}));
+  EXPECT_TRUE(p.qdot_weights.empty());  // the scalar default stands
+  EXPECT_EQ(p.qdot_weight, 1e-3);
+  EXPECT_TRUE(p.r_weights.empty());
+  EXPECT_EQ(p.r_weight, 1e-3);
+}
 
 TEST(ScenarioLoaderTest, OverridesAreSetInOrderBeforeReading) {
   const std::string path = WriteScenario("overrides", kValid);
