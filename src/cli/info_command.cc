@@ -9,8 +9,8 @@
 #include "cli/names.h"
 #include "cli/pose_options.h"
 #include "model/constrained_dynamics.h"
-#include "model/holding_torque.h"
 #include "model/error.h"
+#include "model/holding_torque.h"
 #include "model/robot.h"
 #include "model/support_polygon.h"
 #include "model/tip_bound.h"
@@ -107,7 +107,8 @@ void RunInfo(const InfoOptions& options) {
 
 void AddInfoCommand(CLI::App& app) {
   auto options = std::make_shared<InfoOptions>();
-  CLI::App* info = app.add_subcommand("info", "print a model's sizes, bodies, constrained rank and support margins");
+  CLI::App* info = app.add_subcommand(
+      "info", "print a model's sizes, bodies, constrained rank and support margins");
   info->add_option("mjcf", options->mjcf, "MJCF model file")->required();
   info->add_option("--contacts", options->contacts,
                    "comma-separated contact bodies (6 constraints each)");

@@ -77,6 +77,7 @@ TipBound ComputeTipBound(const mjModel* m, mjData* d, const Eigen::VectorXd& qpo
   }
   Eigen::Vector2d e = direction.normalized();
   SupportPolygon::Exit exit = polygon.RayExit(ground, e);
+  if (exit.edge < 0) throw Error("tip bound: the centre of mass is on the support polygon's edge");
   const auto& vertices = polygon.vertices();
   Eigen::Vector2d a = vertices[exit.edge];
   Eigen::Vector2d t = (vertices[(exit.edge + 1) % vertices.size()] - a).normalized();

@@ -5,7 +5,6 @@
 
 #include <Eigen/Geometry>
 
-#include "model/error.h"
 #include "model/robot.h"
 #include "model/support_polygon.h"
 #include "model/tip_bound.h"

@@ -55,13 +55,13 @@ struct RunResult {
   double torque_max = 0;
   std::string torque_max_actuator;
   double torque_max_time = 0;
-  std::vector<PushBound> push_bounds;
+  std::vector<PushBound> push_bounds;  // per push, its ankle-strategy bound (measurements.h)
   // the com's capture point (measurements.h) against the running controller's support polygon,
   // while controlled
   double capture_omega = 0;             // 1/s: sqrt(g / com height over the soles) at the start
   double capture_margin_min = 0;        // m, the smallest signed margin; negative: outside
   double capture_margin_min_time = 0;   // s
-  double capture_outside_time = -1;     // s: when ξ first left the polygon; −1: never  // per push, its ankle-strategy bound (measurements.h)
+  double capture_outside_time = -1;     // s: when ξ first left the polygon; −1: never
   // per foot (every controller's contact bodies) and per body named in expect.forward_min
   std::vector<std::pair<std::string, double>> forward_motion;  // m, +x from start to end
   std::vector<std::pair<std::string, double>> final_fz;        // N, feet only, at the end

@@ -36,8 +36,9 @@ TEST(SupportPolygonTest, RayExitMeetsTheEdgeItCrosses) {
 
 TEST(SupportPolygonTest, HullOfTwoSolesSpansTheGapBetweenThem) {
   auto square = [](double x, double y) {
-    return SoleWithCorners({Eigen::Vector3d(x + 1, y + 1, 0.2), Eigen::Vector3d(x - 1, y + 1, 0.2),
-                            Eigen::Vector3d(x - 1, y - 1, 0.2), Eigen::Vector3d(x + 1, y - 1, 0.2)});
+    return SoleWithCorners(
+        {Eigen::Vector3d(x + 1, y + 1, 0.2), Eigen::Vector3d(x - 1, y + 1, 0.2),
+         Eigen::Vector3d(x - 1, y - 1, 0.2), Eigen::Vector3d(x + 1, y - 1, 0.2)});
   };
   // the second sole 1 ahead of and 4 beside the first: a hexagon, not two squares
   SupportPolygon polygon({square(0, 0), square(1, 4)});
