@@ -17,8 +17,9 @@ struct Sole {
   int geom = -1;
   // corners in world coordinates, in order around the face
   std::array<Eigen::Vector3d, kSoleCorners> corners;
-  Eigen::Vector3d center;
-  Eigen::Vector3d normal;  // outward, away from the body (down when flat)
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  // outward, away from the body (down when flat)
+  Eigen::Vector3d normal = -Eigen::Vector3d::UnitZ();
 };
 
 // the sole at the kinematics in d (mj_kinematics done); throws Error if the body has no box
