@@ -6,6 +6,7 @@
 
 #include "cli/derive_command.h"
 #include "cli/info_command.h"
+#include "cli/limit_command.h"
 #include "cli/modes_command.h"
 #include "cli/run_command.h"
 #include "cli/sweep_command.h"
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   hbal::AddRunCommand(app, &exit_code);
   hbal::AddCheckCommand(app, &exit_code);
   hbal::AddSweepCommand(app, &exit_code);
+  hbal::AddLimitCommand(app, &exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -20,7 +20,8 @@ struct SweepRequest {
   std::string out_root = "renders";
 };
 
-// a value as a folder name: letters, digits, '.', '-' kept, the rest '_'
+}  // namespace
+
 std::string FolderName(const std::string& value) {
   std::string out;
   for (char c : value) {
@@ -29,8 +30,6 @@ std::string FolderName(const std::string& value) {
   }
   return out.empty() ? "_" : out;
 }
-
-}  // namespace
 
 std::string FillTemplate(const std::string& assignment, const std::string& value) {
   const size_t equals = assignment.find('=');

@@ -11,6 +11,9 @@ namespace hbal {
 // KEY=TEMPLATE with each {} in TEMPLATE replaced by value; throws Error without a {}
 std::string FillTemplate(const std::string& assignment, const std::string& value);
 
+// a value as a folder name: letters, digits, '.', '-' kept, the rest '_'
+std::string FolderName(const std::string& value);
+
 // the exit code goes to *exit_code: 0 when every run ran (their expectations are in the table)
 void AddSweepCommand(CLI::App& app, int* exit_code);
 

@@ -132,6 +132,34 @@ check "sweep without {} exits 1 with one line ($err)" \
   test $code -eq 1 -a "$(printf '%s\n' "$err" | grep -c .)" -eq 1 -a -n "$(grep -F "{}" <<<"$err")"
 check "sweep without {} runs nothing" test ! -e "$tmp/sweep_bad"
 
+# hbal limit: bisection between a force survived and one not, to the tolerance; every value
+# survived lies below every value that fails
+"$hbal" limit "$tmp/strict.yaml" 'pushes.0.force=[{}, 0, 0]' 100 400 --tolerance 20 \
+  --out-root "$tmp/limit" > "$tmp/limit.log" 2>&1
+code=$?
+check "limit exits 0 once bracketed" test $code -eq 0
+python3 - "$tmp/limit.log" <<'PY' || fail=1
+import re, sys
+lines = open(sys.argv[1]).read().splitlines()
+rows = [l.split() for l in lines[1:] if re.match(r"^[0-9.]+ +(survives|fails)", l)]
+survived = [float(r[0]) for r in rows if r[1] == "survives"]
+failed = [float(r[0]) for r in rows if r[1] == "fails"]
+last = re.match(r"largest survived (\S+), fails at (\S+)", lines[-1])
+ok = bool(last) and survived and failed and max(survived) < min(failed)
+ok = ok and float(last.group(1)) == max(survived) and float(last.group(2)) == min(failed)
+ok = ok and min(failed) - max(survived) <= 20 and len(rows) >= 4
+print("ok   limit brackets the largest force survived" if ok else "FAIL limit: " + repr(lines))
+sys.exit(0 if ok else 1)
+PY
+err=$("$hbal" limit "$tmp/strict.yaml" 'pushes.0.force=[{}, 0, 0]' 400 500 \
+  --out-root "$tmp/limit_low" 2>&1 >/dev/null)
+check "limit whose LOW fails exits 1 with one line ($err)" \
+  test $? -eq 1 -a -n "$(grep -F "does not survive LOW = 400" <<<"$err")"
+err=$("$hbal" limit "$tmp/strict.yaml" 'pushes.0.force=[{}, 0, 0]' 10 50 \
+  --out-root "$tmp/limit_high" 2>&1 >/dev/null)
+check "limit whose HIGH survives exits 1 with one line ($err)" \
+  test $? -eq 1 -a -n "$(grep -F "survives HIGH = 50" <<<"$err")"
+
 # a broken scenario: one line, exit 1, no output folder
 printf 'name: broken\nrobot: %s/mjcf/humanoid.xml\nduration: -1\ncontrollers: []\n' "$repo" \
   > "$tmp/broken.yaml"

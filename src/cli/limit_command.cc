@@ -1,0 +1,106 @@
+#include "cli/limit_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/scenario_runner.h"
+#include "cli/sweep_command.h"
+#include "model/error.h"
+
+namespace hbal {
+namespace {
+
+struct LimitRequest {
+  std::string scenario;
+  std::string assignment;  // KEY=TEMPLATE
+  double low = 0, high = 0;
+  double tolerance = 1;
+  std::vector<std::string> overrides;  // --set, applied before the searched one
+  std::string out_root = "renders";
+};
+
+std::string Format(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.6g", value);
+  return text;
+}
+
+// one run at value, its row printed; true when it survived
+bool RunAt(const LimitRequest& request, double value) {
+  RunRequest run;
+  run.scenario = request.scenario;
+  run.overrides = request.overrides;
+  const std::string text = Format(value);
+  run.overrides.push_back(FillTemplate(request.assignment, text));
+  run.render = false;
+  run.plots = false;
+  run.progress = false;
+  run.out_root = request.out_root;
+  run.out_suffix = "_limit/" + FolderName(text);
+  const RunResult r = RunScenarioFile(run).result;
+  const bool survived = Survived(r);
+  char fall[16] = "-", outside[16] = "-";
+  if (r.fell) std::snprintf(fall, sizeof(fall), "%.3f", r.fall_time);
+  if (r.capture_outside_time >= 0) {
+    std::snprintf(outside, sizeof(outside), "%.3f", r.capture_outside_time);
+  }
+  std::printf("%-16s %-9s %8s %8s %8.4f\n", text.c_str(), survived ? "survives" : "fails", fall,
+              outside, r.foot_tilt_max);
+  std::fflush(stdout);
+  return survived;
+}
+
+void RunLimit(const LimitRequest& request) {
+  if (!std::isfinite(request.low) || !std::isfinite(request.high) ||
+      !(request.low < request.high)) {
+    throw Error("limit: LOW must be below HIGH, both finite");
+  }
+  if (!(request.tolerance > 0)) throw Error("limit: --tolerance must be positive");
+  FillTemplate(request.assignment, "0");  // checked before the first run
+  std::printf("%-16s %-9s %8s %8s %8s\n", "value", "result", "fall_s", "xi_out_s", "tilt");
+  if (!RunAt(request, request.low)) {
+    throw Error("limit: the robot does not survive LOW = " + Format(request.low));
+  }
+  if (RunAt(request, request.high)) {
+    throw Error("limit: the robot survives HIGH = " + Format(request.high));
+  }
+  double low = request.low, high = request.high;
+  while (high - low > request.tolerance) {
+    const double middle = 0.5 * (low + high);
+    (RunAt(request, middle) ? low : high) = middle;
+  }
+  std::printf("largest survived %s, fails at %s\n", Format(low).c_str(), Format(high).c_str());
+}
+
+}  // namespace
+
+bool Survived(const RunResult& result) {
+  return !result.fell && result.capture_outside_time < 0;
+}
+
+void AddLimitCommand(CLI::App& app, int* exit_code) {
+  auto request = std::make_shared<LimitRequest>();
+  CLI::App* limit = app.add_subcommand(
+      "limit", "bisect one key for the largest value the robot survives (never fell, capture "
+               "point inside the support polygon)");
+  limit->add_option("scenario", request->scenario, "scenario YAML file")->required();
+  limit->add_option("assignment", request->assignment,
+                    "KEY=TEMPLATE, {} standing for the value, e.g. 'pushes.0.force=[{}, 0, 0]'")
+      ->required();
+  limit->add_option("low", request->low, "a value the robot survives")->required();
+  limit->add_option("high", request->high, "a value it does not")->required();
+  limit->add_option("--tolerance", request->tolerance, "stop when HIGH - LOW is this (default 1)");
+  limit->add_option("--set", request->overrides, "KEY=VALUE set in every run first, as for run")
+      ->allow_extra_args(false);
+  limit->add_option("--out-root", request->out_root,
+                    "run i goes to OUT_ROOT/NAME_limit/VALUE (default renders)");
+  limit->callback([request, exit_code] {
+    RunLimit(*request);
+    *exit_code = 0;
+  });
+}
+
+}  // namespace hbal
