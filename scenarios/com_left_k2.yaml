@@ -16,4 +16,5 @@ controllers:
 expect:
   fall_time_min: 2.0          # s: it holds on for two seconds first
   upright: false
+  capture_inside: false   # the com's capture point leaves the support polygon (README)
 render: {snapshot_every: 0.4, width: 640, height: 480, video: true, camera: front}

@@ -14,6 +14,7 @@ controllers:
     order: 2
 expect:
   upright: true
+  capture_inside: true    # the com's capture point stays inside the support polygon
   final_com_error_max: 0.01   # m: the issue's 1 cm (measured 8.4 mm at 4 s)
   fidelity_max: 0.15          # the issue's bound on full against reduced q(t) (measured 0.09)
 render: {snapshot_every: 0.4, width: 640, height: 480, video: true, camera: front}

@@ -18,4 +18,5 @@ expect:
   fall_time_min: 1.0      # s: the controller holds on for a second; unpushed and without
                           # control the robot falls in about one
   upright: false          # ours falls (paper: recovers)
+  capture_inside: false   # the com's capture point leaves the support polygon (README)
 render: {snapshot_every: 0.2, width: 640, height: 480, video: true}

@@ -13,6 +13,7 @@ pushes:
   - {body: chest, force: [150, 0, 0], start: 0.1, end: 0.2, point: [0, -0.17, 0.325]}
 expect:
   upright: true           # never fell
+  capture_inside: true    # the com's capture point stays inside the support polygon
   final_q_max: 0.01       # |q| back near zero by t = 3 s (the push moves it by ~0.2)
   # not asserted: the left sole lifts (tilt up to 0.094 rad, over 0.05 rad for 1.05 s) and the
   # robot rocks back onto it: the loss of flat contact the paper reports for k = 2 at 200 N

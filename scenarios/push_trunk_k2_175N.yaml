@@ -14,4 +14,5 @@ pushes:
 expect:
   fall_time_min: 1.0      # s: the controller holds on for a second before the fall
   upright: false          # falls
+  capture_inside: false   # the com's capture point leaves the support polygon (README)
 render: {snapshot_every: 0.2, width: 640, height: 480, video: true}

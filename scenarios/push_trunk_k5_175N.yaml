@@ -14,6 +14,7 @@ pushes:
   - {body: chest, force: [175, 0, 0], start: 0.1, end: 0.2}
 expect:
   upright: true           # never fell
+  capture_inside: true    # the com's capture point stays inside the support polygon
   final_q_max: 0.01       # |q| back near zero by t = 3 s (the push moves it by ~0.1)
   tilt_threshold: 0.05    # rad (3°): a sole tilted more is off the floor, not flat
   tilted_time_max: 0.2    # s: at most a brief toe contact

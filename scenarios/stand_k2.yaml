@@ -10,6 +10,7 @@ controllers:
     order: 2
 expect:
   upright: true
+  capture_inside: true    # the com's capture point stays inside the support polygon
   q_max: 0.001            # the issue's bound on |Ûᵀδθ| over the whole run
   foot_tilt_max: 0.001    # rad: the soles stay flat
 render: {snapshot_every: 1.0, width: 640, height: 480, video: false}

@@ -10,6 +10,7 @@ controllers:
     order: 5
 expect:
   upright: true
+  capture_inside: true    # the com's capture point stays inside the support polygon
   # the issue asks |Ûᵀδθ| ≤ 1e-3; k = 5 settles at 1.03e-3 (q4 −0.96e-3, q1 −0.37e-3): W_c = 1e-3
   # (eq. 29) buys smaller contact forces with an expected downward acceleration, and the robot
   # sinks 0.3 mm until eq. (31)'s pd terms balance it (with w_c: 1e-7 the offset is 4e-7).

@@ -37,6 +37,7 @@ controllers:
     contacts: [left_foot, right_foot]
 expect:
   upright: true
+  capture_inside: true    # the com's capture point stays inside the support polygon
   switches_min: 7
   forward_min: {left_foot: 0.1, right_foot: 0.1}
   final_support: [left_foot, right_foot]

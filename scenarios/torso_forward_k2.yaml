@@ -14,6 +14,7 @@ controllers:
 # pose's model, which k = 2 leaves out, yet eq. (31)'s pd terms carry the joints there.
 expect:
   upright: true
+  capture_inside: true    # the com's capture point stays inside the support polygon
   final_com_error_max: 0.01     # m
   final_joint_error_max: 0.05   # rad: every hinge within 3° of the target pose
 render: {snapshot_every: 0.4, width: 640, height: 480, video: true}

@@ -12,6 +12,7 @@ controllers:
     order: 5
 expect:
   upright: true
+  capture_inside: true    # the com's capture point stays inside the support polygon
   final_com_error_max: 0.01     # m
   final_joint_error_max: 0.05   # rad: every hinge within 3° of the target pose
 render: {snapshot_every: 0.4, width: 640, height: 480, video: true}

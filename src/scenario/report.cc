@@ -39,6 +39,11 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
   std::vector<ExpectationResult> out;
   const bool upright = expect.upright.value_or(true);
   out.push_back({"upright", result.fell ? 0.0 : 1.0, upright ? 1.0 : 0.0, result.fell != upright});
+  if (expect.capture_inside) {
+    const bool inside = result.capture_outside_time < 0;
+    out.push_back({"capture_inside", inside ? 1.0 : 0.0, *expect.capture_inside ? 1.0 : 0.0,
+                   inside == *expect.capture_inside});
+  }
   if (expect.q_max) out.push_back(AtMost("q_max", result.q_max, *expect.q_max));
   if (expect.final_q_max) out.push_back(AtMost("final_q_max", result.final_q, *expect.final_q_max));
   if (expect.foot_tilt_max) {

@@ -65,6 +65,8 @@ struct SwitchingSpec {
 
 struct Expectations {
   std::optional<bool> upright;          // never fell (false: must fall)
+  // the com's capture point never left the support polygon while controlled (false: it did)
+  std::optional<bool> capture_inside;
   std::optional<double> q_max;          // max over the run of |q|, reduced coordinates
   std::optional<double> final_q_max;    // |q| at the end
   std::optional<double> foot_tilt_max;  // largest tilt of a contact body's sole, rad

@@ -246,6 +246,11 @@ Expectations ReadExpectations(const YAML::Node& node, const std::string& file) {
     r.ReadBool("upright", &upright);
     expect.upright = upright;
   }
+  if (r.Has("capture_inside")) {
+    bool inside = true;
+    r.ReadBool("capture_inside", &inside);
+    expect.capture_inside = inside;
+  }
   auto optional = [&](const char* key, std::optional<double>* out) {
     double value = 0;
     if (!r.Has(key)) return;

@@ -41,5 +41,24 @@ TEST(ReportTest, NoFidelityExpectationUnlessAsked) {
   }
 }
 
+// capture_inside: whether the capture point stayed in the support polygon, as expected
+TEST(ReportTest, CaptureInsideComparesWhetherTheCapturePointLeft) {
+  auto passed = [](bool expected, double outside_time) {
+    Scenario scenario;
+    scenario.expect.capture_inside = expected;
+    RunResult result;
+    result.capture_outside_time = outside_time;
+    for (const ExpectationResult& e : EvaluateExpectations(scenario, result)) {
+      if (e.name == "capture_inside") return e.passed;
+    }
+    ADD_FAILURE() << "no capture_inside expectation";
+    return false;
+  };
+  EXPECT_TRUE(passed(true, -1));    // never left
+  EXPECT_FALSE(passed(true, 0.2));  // left at 0.2 s
+  EXPECT_TRUE(passed(false, 0.2));
+  EXPECT_FALSE(passed(false, -1));
+}
+
 }  // namespace
 }  // namespace hbal
