@@ -24,7 +24,7 @@ struct LimitRequest {
 
 std::string Format(double value) {
   char text[32];
-  std::snprintf(text, sizeof(text), "%.6g", value);
+  std::snprintf(text, sizeof(text), "%.10g", value);
   return text;
 }
 
@@ -68,7 +68,8 @@ void RunLimit(const LimitRequest& request) {
     throw Error("limit: the robot survives HIGH = " + Format(request.high));
   }
   double low = request.low, high = request.high;
-  while (high - low > request.tolerance) {
+  // 60 halvings at most: a tolerance below the numbers' resolution still ends
+  for (int i = 0; i < 60 && high - low > request.tolerance; ++i) {
     const double middle = 0.5 * (low + high);
     (RunAt(request, middle) ? low : high) = middle;
   }

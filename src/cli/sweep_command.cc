@@ -34,7 +34,7 @@ std::string FolderName(const std::string& value) {
 std::string FillTemplate(const std::string& assignment, const std::string& value) {
   const size_t equals = assignment.find('=');
   if (equals == std::string::npos || assignment.find("{}", equals) == std::string::npos) {
-    throw Error("sweep: '" + assignment + "' must be KEY=VALUE with {} where the value goes");
+    throw Error("'" + assignment + "' must be KEY=VALUE with {} where the value goes");
   }
   std::string filled = assignment;
   for (size_t at = filled.find("{}", equals); at != std::string::npos;
