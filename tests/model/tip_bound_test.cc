@@ -18,7 +18,9 @@ namespace {
 class TipBoundBlockTest : public ::testing::Test {
  protected:
   TipBoundBlockTest() {
-    std::string path = ::testing::TempDir() + "/tip_block.xml";
+    // a file per test: ctest runs the cases of this fixture in parallel processes
+    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const std::string path = ::testing::TempDir() + "/tip_block_" + test + ".xml";
     std::ofstream(path) << R"(<mujoco>
   <option timestep="0.001"/>
   <worldbody>
