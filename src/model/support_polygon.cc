@@ -6,6 +6,7 @@
 #include <string>
 
 #include "model/error.h"
+#include "model/pose_ik.h"
 
 namespace hbal {
 namespace {
@@ -104,7 +105,7 @@ SupportMargins ComputeSupportMargins(const mjModel* m, mjData* d, const Eigen::V
                                      const std::vector<int>& contact_bodies) {
   SupportPolygon polygon(SolesAt(m, d, qpos, contact_bodies));
   SupportMargins margins;
-  margins.com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com);  // world body: whole robot
+  margins.com = CenterOfMass(d);
   margins.com_height = margins.com.z() - polygon.floor_height();
   Eigen::Vector2d ground = margins.com.head<2>();
   margins.inside = polygon.Contains(ground);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "model/error.h"
+#include "model/pose_ik.h"
 #include "model/support_polygon.h"
 
 namespace hbal {
@@ -70,7 +71,7 @@ TipBound ComputeTipBound(const mjModel* m, mjData* d, const Eigen::VectorXd& qpo
     throw Error("tip bound: the push duration must be positive");
   }
   SupportPolygon polygon(SolesAt(m, d, qpos, contact_bodies));
-  Eigen::Vector3d com = Eigen::Map<const Eigen::Vector3d>(d->subtree_com);
+  const Eigen::Vector3d com = CenterOfMass(d);
   Eigen::Vector2d ground = com.head<2>();
   if (!polygon.Contains(ground)) {
     throw Error("tip bound: the centre of mass is outside the support polygon");
