@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "cli/scenario_runner.h"
 #include "cli/sweep_command.h"
 #include "model/error.h"
 
@@ -30,25 +29,15 @@ std::string Format(double value) {
 
 // one run at value, its row printed; true when it survived
 bool RunAt(const LimitRequest& request, double value) {
-  RunRequest run;
-  run.scenario = request.scenario;
-  run.overrides = request.overrides;
   const std::string text = Format(value);
-  run.overrides.push_back(FillTemplate(request.assignment, text));
-  run.render = false;
-  run.plots = false;
-  run.progress = false;
-  run.out_root = request.out_root;
-  run.out_suffix = "_limit/" + FolderName(text);
-  const RunResult r = RunScenarioFile(run).result;
+  const RunResult r = RunWithValue(request.scenario, request.overrides, request.assignment, text,
+                                   request.out_root, "_limit")
+                          .result;
   const bool survived = Survived(r);
-  char fall[16] = "-", outside[16] = "-";
-  if (r.fell) std::snprintf(fall, sizeof(fall), "%.3f", r.fall_time);
-  if (r.capture_outside_time >= 0) {
-    std::snprintf(outside, sizeof(outside), "%.3f", r.capture_outside_time);
-  }
-  std::printf("%-16s %-9s %8s %8s %8.4f\n", text.c_str(), survived ? "survives" : "fails", fall,
-              outside, r.foot_tilt_max);
+  const std::string fall = TimeOrDash(r.fell ? r.fall_time : -1);
+  const std::string outside = TimeOrDash(r.capture_outside_time);
+  std::printf("%-16s %-9s %8s %8s %8.4f\n", text.c_str(), survived ? "survives" : "fails",
+              fall.c_str(), outside.c_str(), r.foot_tilt_max);
   std::fflush(stdout);
   return survived;
 }

@@ -31,6 +31,29 @@ std::string FolderName(const std::string& value) {
   return out.empty() ? "_" : out;
 }
 
+RunOutcome RunWithValue(const std::string& scenario, const std::vector<std::string>& overrides,
+                        const std::string& assignment, const std::string& value,
+                        const std::string& out_root, const std::string& folder) {
+  RunRequest run;
+  run.scenario = scenario;
+  run.overrides = overrides;
+  run.overrides.push_back(FillTemplate(assignment, value));
+  run.render = false;
+  run.plots = false;
+  run.progress = false;
+  run.out_root = out_root;
+  // the folder is named after the scenario, which the run reads: resolved there
+  run.out_suffix = folder + "/" + FolderName(value);
+  return RunScenarioFile(run);
+}
+
+std::string TimeOrDash(double seconds) {
+  if (seconds < 0) return "-";
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3f", seconds);
+  return text;
+}
+
 std::string FillTemplate(const std::string& assignment, const std::string& value) {
   const size_t equals = assignment.find('=');
   if (equals == std::string::npos || assignment.find("{}", equals) == std::string::npos) {
@@ -69,38 +92,25 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
       if (value.rfind("--", 0) == 0) throw Error("sweep: unknown option '" + value + "'");
     }
     // every assignment is checked before the first run
-    std::vector<std::string> filled;
-    for (const std::string& value : request->values) {
-      filled.push_back(FillTemplate(request->assignment, value));
-    }
+    for (const std::string& value : request->values) FillTemplate(request->assignment, value);
     std::printf("%-16s %-7s %-5s %8s %8s %9s %9s %8s %9s %8s %7s\n", "value", "result", "fell",
                 "fall_s", "xi_out_s", "q_max", "final_q", "tilt", "com_err", "fidelity",
                 "failed");
-    for (size_t i = 0; i < filled.size(); ++i) {
-      RunRequest run;
-      run.scenario = request->scenario;
-      run.overrides = request->overrides;
-      run.overrides.push_back(filled[i]);
-      run.render = false;
-      run.plots = false;
-      run.progress = false;
-      run.out_root = request->out_root;
-      // the folder is named after the scenario, which the run reads: resolved there
-      run.out_suffix = "_sweep/" + FolderName(request->values[i]);
-      const RunOutcome o = RunScenarioFile(run);
+    for (size_t i = 0; i < request->values.size(); ++i) {
+      const RunOutcome o = RunWithValue(request->scenario, request->overrides,
+                                        request->assignment, request->values[i],
+                                        request->out_root, "_sweep");
       const RunResult& r = o.result;
       // "-": no fall; the capture point never left the support polygon; no reduced motion
-      char fall[16] = "-", outside[16] = "-", fidelity[16] = "-";
-      if (r.fell) std::snprintf(fall, sizeof(fall), "%.3f", r.fall_time);
-      if (r.capture_outside_time >= 0) {
-        std::snprintf(outside, sizeof(outside), "%.3f", r.capture_outside_time);
-      }
+      const std::string fall = TimeOrDash(r.fell ? r.fall_time : -1);
+      const std::string outside = TimeOrDash(r.capture_outside_time);
+      char fidelity[16] = "-";
       if (r.fidelity_overall >= 0) {
         std::snprintf(fidelity, sizeof(fidelity), "%.3f", r.fidelity_overall);
       }
       std::printf("%-16s %-7s %-5s %8s %8s %9.4g %9.4g %8.4f %9.4g %8s %7d\n",
                   request->values[i].c_str(), o.passed ? "passed" : "FAILED",
-                  r.fell ? "yes" : "no", fall, outside, r.q_max, r.final_q, r.foot_tilt_max,
+                  r.fell ? "yes" : "no", fall.c_str(), outside.c_str(), r.q_max, r.final_q, r.foot_tilt_max,
                   r.final_com_error, fidelity, r.failed_solves);
       std::fflush(stdout);
     }
