@@ -168,7 +168,9 @@ Residual Evaluate(const mjModel* m, mjData* d, const Targets& targets,
   r.target_jac = Eigen::MatrixXd::Zero(targets.rows, nv);
   int row = targets.com_rows;
   if (row > 0) {
-    r.target.head(row) = (CenterOfMass(d) - targets.com).head(row);
+    // a named vector: gcc 12 reads the temporary's head as a 4-wide packet (-Warray-bounds)
+    const Eigen::Vector3d com_error = CenterOfMass(d) - targets.com;
+    for (int i = 0; i < row; ++i) r.target[i] = com_error[i];
     r.target_jac.topRows(row) = CenterOfMassJacobian(m, d).topRows(row);
   }
   RowMatrix jacr(3, nv);
