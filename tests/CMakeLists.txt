@@ -10,7 +10,8 @@ foreach(source ${test_sources})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE hbal_${stage} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE HBAL_SOURCE_DIR="${HBAL_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE HBAL_SOURCE_DIR="${HBAL_SOURCE_DIR}"
+                             HBAL_TEST_TMP_DIR="${CMAKE_BINARY_DIR}/test_tmp")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
