@@ -1,5 +1,6 @@
 #include "scenario/simulation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,17 +16,17 @@
 #include "model/tip_bound.h"
 #include "scenario/report.h"
 #include "scenario/scenario.h"
+#include "temp_dir.h"
 #include "test_paths.h"
 
 namespace hbal {
 namespace {
 
+// the file lives only while it is read: a Scenario holds everything RunScenario needs
 Scenario MakeScenario(const std::string& name, const std::string& body) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / ("hbal_sim_" + name + ".yaml")).string();
-  std::ofstream(path) << "name: " << name << "\nrobot: " << testing::HumanoidPath() << "\n"
-                      << body;
-  return LoadScenario(path);
+  const testing::ScopedTempDir folder("simulation");
+  return LoadScenario(folder.Write(
+      name + ".yaml", "name: " + name + "\nrobot: " + testing::HumanoidPath() + "\n" + body));
 }
 
 const char* kController = R"(initial_pose: upright
@@ -181,9 +182,14 @@ TEST(SimulationTest, AHardPushIsAFallAndTheRunGoesOnPassively) {
   EXPECT_EQ(static_cast<int>(r.trajectory.rows.size()), 2500);
   EXPECT_LT(r.solves, 2500);
   EXPECT_EQ(r.trajectory.rows.back()[r.trajectory.Column("qp_status")], -1.0);
-  std::vector<ExpectationResult> e = EvaluateExpectations(s, r);
-  ASSERT_EQ(e.size(), 1u);
-  EXPECT_TRUE(e[0].passed);  // it was expected to fall
+  // it was expected to fall: `upright: false` passes (with whatever the defaults add)
+  const std::vector<ExpectationResult> e = EvaluateExpectations(s, r);
+  const auto upright = std::find_if(e.begin(), e.end(), [](const ExpectationResult& x) {
+    return x.name == "upright";
+  });
+  ASSERT_NE(upright, e.end());
+  EXPECT_TRUE(upright->passed);
+  EXPECT_TRUE(AllPassed(e));
 }
 
 TEST(SimulationTest, JointLimitsAreTheStepsWhereAJointIsOutsideItsRange) {
@@ -303,10 +309,10 @@ controllers:
     EXPECT_NEAR(t.rows[1][t.Column("qhat" + n)], t.rows[1][t.Column("q" + n)], 1e-12);
   }
   // summary.json: the second controller runs from the step after the switch to the end
-  const std::string summary = ::testing::TempDir() + "/hbal_two_summary.json";
+  const testing::ScopedTempDir folder("simulation");
+  const std::string summary = folder.File("summary.json");
   WriteSummary(s, r, EvaluateExpectations(s, r), summary);
   nlohmann::json json = nlohmann::json::parse(std::ifstream(summary));
-  std::remove(summary.c_str());
   ASSERT_EQ(json["phases"].size(), 2u);
   EXPECT_EQ(json["phases"][0]["end"], 0.001);
   EXPECT_EQ(json["phases"][1]["start"], 0.001);
@@ -324,6 +330,56 @@ controllers:
   Robot robot = Robot::Load(testing::HumanoidPath());
   const Eigen::Vector3d shift = com(robot, r.models[1].qpos0) - com(robot, r.models[0].qpos0);
   EXPECT_LE((shift - Eigen::Vector3d(0, 0.02, 0)).norm(), 1e-6);
+}
+
+// a push no robot survives and no integrator follows: 1e12 N on the 19 kg chest for one step
+// is an acceleration of ~5e10, past mujoco's 1e10 limit, so mj_step2 flags mjWARN_BADQACC and
+// resets mjData. the run must end there as a divergence, not carry on from the reset state
+TEST(SimulationTest, ARunThatDivergesEndsAtTheStepItDivergedAsAFall) {
+  Scenario s = MakeScenario("diverge", std::string("duration: 0.3\n") + kController +
+                                           "pushes:\n  - {body: chest, start: 0.1, end: 0.101, "
+                                           "force: [1e12, 0, 0]}\n");
+  const RunResult r = RunScenario(s);
+  EXPECT_TRUE(r.fell);
+  EXPECT_EQ(r.fall_reason, "the simulation diverged");
+  // the push starts at step 100 (t = 0.1 s); the run stops there, 0.2 s early
+  EXPECT_NEAR(r.fall_time, 0.1, 1e-9);
+  EXPECT_NEAR(r.simulated, 0.1, 1e-9);
+  // the diverged step leaves no row: the last is t = 0.099 s, and every recorded base
+  // position is finite and near the start (no reset state, no blown-up numbers)
+  const Trajectory& t = r.trajectory;
+  ASSERT_EQ(t.rows.size(), 100u);
+  EXPECT_NEAR(t.rows.back()[t.Column("time")], 0.099, 1e-9);
+  for (const auto& row : t.rows) {
+    ASSERT_TRUE(std::isfinite(row[t.Column("base_z")]));
+    EXPECT_NEAR(row[t.Column("base_z")], t.rows[0][t.Column("base_z")], 0.01);
+  }
+  // and the verdict is a fall: upright (expected by default) fails
+  bool upright_checked = false;
+  for (const ExpectationResult& e : EvaluateExpectations(s, r)) {
+    if (e.name == "upright") {
+      upright_checked = true;
+      EXPECT_FALSE(e.passed);
+    }
+  }
+  EXPECT_TRUE(upright_checked);
+}
+
+// a finite but enormous impulse (1e6 N for 1 ms, 1000 N·s): the accelerations stay under
+// mujoco's limit during the push and blow up later, passively (measured at 0.134 s): still
+// reported as a divergence, at the step mujoco gave up, after the push
+TEST(SimulationTest, ADivergenceAfterThePushIsReportedWhenItHappens) {
+  Scenario s = MakeScenario("diverge_later", std::string("duration: 0.3\n") + kController +
+                                                 "pushes:\n  - {body: chest, start: 0.1, "
+                                                 "end: 0.101, force: [1e6, 0, 0]}\n");
+  const RunResult r = RunScenario(s);
+  EXPECT_TRUE(r.fell);
+  EXPECT_EQ(r.fall_reason, "the simulation diverged");
+  // measured 0.134 s; between the push's end and the run's end
+  EXPECT_GT(r.fall_time, 0.101);
+  EXPECT_LT(r.fall_time, 0.3);
+  EXPECT_NEAR(r.simulated, r.fall_time, 1e-9);
+  EXPECT_EQ(r.trajectory.rows.size(), static_cast<size_t>(std::lround(r.fall_time / 1e-3)));
 }
 
 }  // namespace
