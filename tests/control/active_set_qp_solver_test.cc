@@ -387,7 +387,7 @@ TEST(ActiveSetQpSolverTest, RandomProblemsAgreeWithIpopt) {
   const Shape shapes[] = {{3, 0, 2}, {8, 2, 6}, {15, 5, 12}, {30, 10, 25}, {60, 20, 40}};
   ActiveSetQpSolver solver;
   IpoptQpSolver ipopt(TightIpopt());
-  int count = 0;
+  int with_active_rows = 0, with_active_bounds = 0;
   for (unsigned seed = 0; seed < 40; ++seed) {
     for (const Shape& s : shapes) {
       std::mt19937 rng(1000 * seed + s.n);
@@ -396,10 +396,20 @@ TEST(ActiveSetQpSolverTest, RandomProblemsAgreeWithIpopt) {
       const QuadraticProgram qp = RandomFeasibleProblem(s.n, s.m_eq, s.m_in, curvature, rng);
       SCOPED_TRACE(::testing::Message() << "seed " << seed << " n " << s.n);
       ExpectAgreesWithIpopt(qp, &solver, &ipopt);
-      ++count;
+      // the minimiser's active set, by its multipliers (ExpectKkt checked they are consistent)
+      const VectorXd& lambda = solver.inequality_multipliers();
+      if (lambda.size() > 0 && lambda.maxCoeff() > 0) ++with_active_rows;
+      if (solver.lower_multipliers().maxCoeff() > 0 || solver.upper_multipliers().maxCoeff() > 0) {
+        ++with_active_bounds;
+      }
     }
   }
-  EXPECT_EQ(count, 200);
+  // not a count of the loop's own trips: agreement on problems whose minimiser is interior
+  // would test a linear solve only. most must end on inequality rows and on bounds (measured:
+  // 187 and 185 of 200), and some must not (so the interior case is compared as well)
+  EXPECT_GE(with_active_rows, 150);
+  EXPECT_GE(with_active_bounds, 150);
+  EXPECT_LT(with_active_rows, 200);
 }
 
 TEST(ActiveSetQpSolverTest, TorqueShapedProblemsAgreeWithIpopt) {
@@ -468,15 +478,27 @@ QuadraticProgram RandomInfeasibleProblem(int kind, std::mt19937& rng) {
 
 TEST(ActiveSetQpSolverTest, InfeasibleProblemsAreReported) {
   ActiveSetQpSolver solver;
-  int count = 0;
+  IpoptQpSolver ipopt(TightIpopt());
   for (unsigned seed = 0; seed < 60; ++seed) {
     std::mt19937 rng(9000 + seed);
     const QuadraticProgram qp = RandomInfeasibleProblem(seed % 6, rng);
     // a certificate of infeasibility exists for each, so never solved and never "failed"
     EXPECT_EQ(solver.Solve(qp).status, QpStatus::kInfeasible) << "seed " << seed;
-    ++count;
+    // the independent word on the construction, once per kind (ipopt's restoration phase takes
+    // ~0.15 s on each): ipopt finds no feasible point either (it says so for all 60, measured)
+    if (seed < 6) {
+      EXPECT_EQ(ipopt.Solve(qp).status, QpStatus::kInfeasible) << "ipopt, seed " << seed;
+    }
   }
-  EXPECT_EQ(count, 60);
+  // and the detection is not a blanket verdict: the feasible problem the first five kinds are
+  // made from is solved (the sixth is TorqueShapedProblem, solved in the tests above)
+  for (unsigned seed = 0; seed < 5; ++seed) {
+    std::mt19937 rng(9000 + seed);
+    const int size = 4 + static_cast<int>(20 * Uniform(rng));
+    const QuadraticProgram base =
+        RandomFeasibleProblem(size, size / 4, size / 2, Curvature::kDefinite, rng);
+    EXPECT_EQ(solver.Solve(base).status, QpStatus::kSolved) << "seed " << seed;
+  }
 }
 
 // a slowly varying sequence, as the controller makes one: the warm start must find the same
