@@ -7,6 +7,9 @@
 #include <string>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <unsupported/Eigen/MatrixFunctions>
 #include <gtest/gtest.h>
 
 #include "model/error.h"
@@ -15,6 +18,7 @@
 #include "model/sole.h"
 #include "model/tangent.h"
 #include "reduction/model_io.h"
+#include "temp_dir.h"
 #include "test_paths.h"
 
 namespace hbal {
@@ -97,14 +101,86 @@ TEST_F(ReducedModelTest, FirstModesLeanForwardThenLeft) {
   EXPECT_GT(std::abs(mode2.y()), 0.9) << mode2.transpose();
 }
 
-TEST_F(ReducedModelTest, StateSpaceHasTheFormOfEquationThree) {
+// eq. (1) as it is defined, M̂ q̈ + Ĉ q̇ + Ĝ q = u with M̂ = Σ̂⁻¹, integrated by rk4 on (q, q̇)
+// with M̂ solved, not multiplied by Σ̂: a reference for A, B that shares no formula with them
+Eigen::VectorXd Rk4SecondOrder(const ReducedModel& model, const VectorXd& x0, const VectorXd& u,
+                               double duration, int steps) {
+  const int k = model.k;
+  const MatrixXd mass = model.Sigma.cwiseInverse().asDiagonal();
+  auto f = [&](const VectorXd& x) {
+    VectorXd dx(2 * k);
+    dx << x.tail(k),
+        mass.partialPivLu().solve(u - model.C * x.tail(k) - model.G * x.head(k));
+    return dx;
+  };
+  const double h = duration / steps;
+  VectorXd x = x0;
+  for (int i = 0; i < steps; ++i) {
+    const VectorXd k1 = f(x), k2 = f(x + 0.5 * h * k1), k3 = f(x + 0.5 * h * k2),
+                   k4 = f(x + h * k3);
+    x += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return x;
+}
+
+// ẋ = A x + B u for constant u, exactly: the exponential of [A B; 0 0] t
+Eigen::VectorXd ExactStateSpace(const ReducedModel& model, const VectorXd& x0, const VectorXd& u,
+                                double duration) {
+  const int n = static_cast<int>(model.A.rows()), m = static_cast<int>(model.B.cols());
+  MatrixXd augmented = MatrixXd::Zero(n + m, n + m);
+  augmented.topLeftCorner(n, n) = model.A;
+  augmented.topRightCorner(n, m) = model.B;
+  const MatrixXd flow = (augmented * duration).exp();
+  return flow.topLeftCorner(n, n) * x0 + flow.topRightCorner(n, m) * u;
+}
+
+TEST_F(ReducedModelTest, StateSpaceMatchesEquationOneUnderAStepInput) {
+  // damped hinges make Ĉ non-zero, so every block of A and B is exercised
+  for (int dof = 6; dof < 38; ++dof) robot_.mutable_model()->dof_damping[dof] = 2.0;
+  ReducedModel model = Derive(BothFeet(3));
+  ASSERT_GE((model.Sigma.asDiagonal() * model.C).norm(), 0.1);
+  VectorXd x0(6), u(3);
+  x0 << 0.01, -0.02, 0.005, 0.1, 0.0, -0.05;
+  u << 1.0, -2.0, 0.5;
+  // 0.5 s: 1.5 time constants of the ~3/s lean mode, the state grows several-fold
+  const VectorXd exact = ExactStateSpace(model, x0, u, 0.5);
+  const VectorXd rk4 = Rk4SecondOrder(model, x0, u, 0.5, 5000);
+  ASSERT_GT(exact.norm(), 2 * x0.norm());
+  // rk4's local error at h = 1e-4 s is ~(λh)⁵ with |λ| ≤ 7/s here, the exponential's is
+  // rounding: measured 1e-15 relative, 1e-10 asked. (A with ĜΣ̂ in place of Σ̂Ĝ is 0.15 off)
+  EXPECT_LE((exact - rk4).norm(), 1e-10 * exact.norm())
+      << exact.transpose() << "\n" << rk4.transpose();
+  // and the input enters: from rest, u alone moves the state, in the direction M̂⁻¹u at first
+  const VectorXd rest = VectorXd::Zero(6);
+  const VectorXd early = ExactStateSpace(model, rest, u, 1e-4);
+  const VectorXd acceleration = model.Sigma.cwiseProduct(u);  // q̈(0) = M̂⁻¹u
+  EXPECT_LE((early.tail(3) / 1e-4 - acceleration).norm(), 1e-3 * acceleration.norm());
+}
+
+TEST_F(ReducedModelTest, EigenvaluesOfASolveTheModesCharacteristicEquation) {
+  // undamped: each eigenvalue λ of A makes Ĝ + λ²M̂ singular (eq. 1 with q = e^{λt} v), so the
+  // poles come in ± pairs; the smallest singular value of Ĝ + λ²M̂ over its largest is the
+  // eigenvalues' rounding: measured ≤ 5e-15, 1e-10 asked
   ReducedModel model = Derive(BothFeet(5));
-  const int k = 5;
-  EXPECT_EQ(model.A.topLeftCorner(k, k).norm(), 0.0);
-  EXPECT_EQ((model.A.topRightCorner(k, k) - MatrixXd::Identity(k, k)).norm(), 0.0);
-  EXPECT_LE((model.A.bottomLeftCorner(k, k) + model.Sigma.asDiagonal() * model.G).norm(), 1e-12);
-  EXPECT_EQ(model.B.topRows(k).norm(), 0.0);
-  EXPECT_LE((model.B.bottomRows(k) - MatrixXd(model.Sigma.asDiagonal())).norm(), 1e-15);
+  const MatrixXd mass = model.Sigma.cwiseInverse().asDiagonal();
+  Eigen::EigenSolver<MatrixXd> eigen(model.A);
+  int real_positive = 0;
+  for (int i = 0; i < 10; ++i) {
+    const std::complex<double> lambda = eigen.eigenvalues()[i];
+    const Eigen::MatrixXcd pencil = model.G.cast<std::complex<double>>() +
+                                    lambda * lambda * mass.cast<std::complex<double>>();
+    Eigen::JacobiSVD<Eigen::MatrixXcd> svd(pencil);
+    const Eigen::VectorXd sv = svd.singularValues();
+    EXPECT_LE(sv[sv.size() - 1], 1e-10 * sv[0]) << "lambda " << lambda;
+    if (lambda.real() > 1e-6) ++real_positive;
+    // its mirror −λ is an eigenvalue too
+    double nearest = 1e300;
+    for (int j = 0; j < 10; ++j) nearest = std::min(nearest, std::abs(eigen.eigenvalues()[j] + lambda));
+    EXPECT_LE(nearest, 1e-6 * (1 + std::abs(lambda))) << "lambda " << lambda;
+  }
+  // standing on two feet is unstable: the lean modes have a real pole > 0 (measured: four of
+  // the five modes, 3.1 to 6.6 1/s; the fifth oscillates at 1.6 rad/s)
+  EXPECT_GE(real_positive, 2);
 }
 
 TEST_F(ReducedModelTest, MappingsBetweenFullAndReducedModels) {
@@ -144,35 +220,69 @@ TEST_F(ReducedModelTest, OneFootModelHasRankThirtyTwo) {
 
 TEST_F(ReducedModelTest, JsonRoundTripKeepsEveryField) {
   ReducedModel model = Derive(BothFeet(5));
-  std::string path = ::testing::TempDir() + "/model_roundtrip.json";
+  const testing::ScopedTempDir folder("reduced_model");
+  const std::string path = folder.File("MODEL.json");
   SaveReducedModel(model, path);
   ReducedModel loaded = LoadReducedModel(path);
-  std::remove(path.c_str());
   EXPECT_EQ(loaded.mjcf, model.mjcf);
   EXPECT_EQ(loaded.contacts, model.contacts);
   EXPECT_EQ(loaded.k, 5);
+  EXPECT_EQ(loaded.nv, model.nv);
   EXPECT_EQ(loaded.rank, 26);
+  EXPECT_EQ(loaded.method, model.method);
+  EXPECT_EQ(loaded.selection, model.selection);
   EXPECT_EQ(loaded.dof_names, model.dof_names);
+  EXPECT_EQ(loaded.tau0_floor_can_hold, model.tau0_floor_can_hold);
   EXPECT_EQ(loaded.sampling.seed, model.sampling.seed);
-  // nlohmann writes doubles with round-trip precision
-  EXPECT_EQ((loaded.qpos0 - model.qpos0).norm(), 0.0);
-  EXPECT_EQ((loaded.U - model.U).norm(), 0.0);
-  EXPECT_EQ((loaded.A - model.A).norm(), 0.0);
-  EXPECT_EQ((loaded.B - model.B).norm(), 0.0);
-  EXPECT_EQ((loaded.G - model.G).norm(), 0.0);
-  EXPECT_EQ((loaded.singular_values - model.singular_values).norm(), 0.0);
+  EXPECT_EQ(loaded.sampling.samples, model.sampling.samples);
+  EXPECT_EQ(loaded.sampling.magnitude, model.sampling.magnitude);
+  // nlohmann writes doubles with round-trip precision: every number back bit for bit. each
+  // map the controller uses (θ₀, τ₀, Û, Σ̂, A, B, ÛᵀSᵀ) and each stored check
+  auto same = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const char* name) {
+    ASSERT_EQ(a.rows(), b.rows()) << name;
+    ASSERT_EQ(a.cols(), b.cols()) << name;
+    EXPECT_TRUE(a == b) << name;
+  };
+  same(loaded.qpos0, model.qpos0, "qpos0");
+  same(loaded.tau0, model.tau0, "tau0");
+  same(loaded.singular_values, model.singular_values, "singular_values");
+  same(loaded.Sigma, model.Sigma, "Sigma");
+  same(loaded.U, model.U, "U");
+  same(loaded.G, model.G, "G");
+  same(loaded.C, model.C, "C");
+  same(loaded.A, model.A, "A");
+  same(loaded.B, model.B, "B");
+  same(loaded.input_map, model.input_map, "input_map");
+  same(loaded.G_analytic, model.G_analytic, "G_analytic");
+  same(loaded.C_analytic, model.C_analytic, "C_analytic");
+  same(loaded.G_sampled, model.G_sampled, "G_sampled");
+  same(loaded.C_sampled, model.C_sampled, "C_sampled");
+  same(loaded.com_directions, model.com_directions, "com_directions");
+  EXPECT_EQ(loaded.G_relative_difference, model.G_relative_difference);
+  EXPECT_EQ(loaded.G_fit_residual, model.G_fit_residual);
+  EXPECT_EQ(loaded.C_fit_rms, model.C_fit_rms);
+  EXPECT_EQ(loaded.epsilon, model.epsilon);
+  // and the loaded maps work: eqs. (15), (16), (18) give the same numbers on both
+  const mjModel* m = robot_.model();
+  VectorXd q(5);
+  q << 0.02, -0.01, 0.03, 0.005, -0.02;
+  EXPECT_EQ(loaded.FullPose(m, q), model.FullPose(m, q));
+  EXPECT_EQ(loaded.ReducedCoordinates(m, model.FullPose(m, q)),
+            model.ReducedCoordinates(m, model.FullPose(m, q)));
+  const VectorXd delta_tau = VectorXd::LinSpaced(32, -1.0, 1.0);
+  EXPECT_EQ(loaded.ReducedInput(delta_tau), model.ReducedInput(delta_tau));
 }
 
 TEST_F(ReducedModelTest, LoaderNamesTheMissingKey) {
-  std::string path = ::testing::TempDir() + "/model_missing.json";
-  std::ofstream(path) << "{\"mjcf\": \"x.xml\", \"contacts\": []}";
+  const testing::ScopedTempDir folder("reduced_model");
+  const std::string path =
+      folder.Write("model_missing.json", "{\"mjcf\": \"x.xml\", \"contacts\": []}");
   try {
     LoadReducedModel(path);
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("qpos0"), std::string::npos) << e.what();
   }
-  std::remove(path.c_str());
 }
 
 TEST_F(ReducedModelTest, BadQposIsAnError) {
@@ -184,7 +294,8 @@ TEST_F(ReducedModelTest, BadQposIsAnError) {
 
 // any humanoid: a small biped written here, with other names and no arms
 TEST(ReducedModelOtherRobotTest, DerivesForAnotherBiped) {
-  std::string path = ::testing::TempDir() + "/small_biped.xml";
+  const testing::ScopedTempDir folder("reduced_model");
+  const std::string path = folder.File("small_biped.xml");
   std::ofstream(path) << R"(<mujoco>
   <option timestep="0.001"/>
   <worldbody>
@@ -232,7 +343,6 @@ TEST(ReducedModelOtherRobotTest, DerivesForAnotherBiped) {
   </keyframe>
 </mujoco>)";
   Robot robot = Robot::Load(path);
-  std::remove(path.c_str());
   DeriveOptions options;
   options.contacts = {"lsole", "rsole"};
   options.order = 2;
