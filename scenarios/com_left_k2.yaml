@@ -14,6 +14,10 @@ controllers:
 # going, and the robot tips over the left sole's outer edge (3 cm beyond the target; README,
 # "Transitions"). the expectation asserts what really happens.
 expect:
+  # what the working controller achieves before the fall: the com within 1 cm of the target
+  # at 0.767 s; crippled at 1.031 s (q_weight 0) and 0.862 s (w_u 0, which falls at
+  # 1.683 s: fall_time_min)
+  com_reached: {within: 0.01, by: 0.87}
   fall_time_min: 2.0          # s: it holds on for two seconds first
   upright: false
   capture_inside: false   # the com's capture point leaves the support polygon (README)

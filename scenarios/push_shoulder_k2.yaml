@@ -15,6 +15,9 @@ controllers:
 pushes:
   - {body: chest, force: [200, 0, 0], start: 0.1, end: 0.2, point: [0, -0.17, 0.325]}
 expect:
+  # what the working controller achieves before the fall: |q| stays under 0.5 until 1.482 s;
+  # crippled it leaves 0.5 at 0.855 s (q_weight 0) and 0.693 s (w_u 0): the limit halfway
+  q_within: {limit: 0.5, until: 1.17}
   fall_time_min: 1.0      # s: the controller holds on for a second; unpushed and without
                           # control the robot falls in about one
   upright: false          # ours falls (paper: loses flat foot contact and falls)

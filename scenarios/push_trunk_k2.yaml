@@ -16,6 +16,9 @@ controllers:
 pushes:
   - {body: chest, force: [200, 0, 0], start: 0.1, end: 0.2}
 expect:
+  # what the working controller achieves before the fall: |q| stays under 0.5 until 1.464 s;
+  # crippled it leaves 0.5 at 1.039 s (q_weight 0) and 0.720 s (w_u 0): the limit halfway
+  q_within: {limit: 0.5, until: 1.25}
   fall_time_min: 1.0      # s: the controller holds on for a second; unpushed and without
                           # control the robot falls in about one
   upright: false          # ours falls (paper: recovers, with a brief toe contact near 0.2 s)

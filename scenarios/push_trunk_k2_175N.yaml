@@ -12,6 +12,9 @@ controllers:
 pushes:
   - {body: chest, force: [175, 0, 0], start: 0.1, end: 0.2}
 expect:
+  # what the working controller achieves before the fall: |q| stays under 0.5 until 1.933 s;
+  # crippled it leaves 0.5 at 1.531 s (q_weight 0) and 0.773 s (w_u 0): the limit halfway
+  q_within: {limit: 0.5, until: 1.73}
   fall_time_min: 1.0      # s: the controller holds on for a second before the fall
   upright: false          # falls
   capture_inside: false   # the com's capture point leaves the support polygon (README)

@@ -9,6 +9,7 @@ controllers:
     contacts: [left_foot, right_foot]
     order: 5
 expect:
+  recovered: true         # still, flat and capture point inside over the last 0.5 s (README)
   upright: true
   capture_inside: true    # the com's capture point stays inside the support polygon
   # the issue asks |Ûᵀδθ| ≤ 1e-3; k = 5 settles at 1.03e-3 (q4 −0.96e-3, q1 −0.37e-3): W_c = 1e-3

@@ -29,4 +29,8 @@ foreach(file ${scenario_files})
   add_test(NAME scenario.${name}
            COMMAND $<TARGET_FILE:hbal> check ${file} --out-root ${CMAKE_BINARY_DIR}/scenario_runs)
   set_tests_properties(scenario.${name} PROPERTIES TIMEOUT 900)
+  # and crippled, it must fail (tests/cli/sentinel_test.sh)
+  add_test(NAME sentinel.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sentinel_test.sh $<TARGET_FILE:hbal> ${file})
+  set_tests_properties(sentinel.${name} PROPERTIES TIMEOUT 900)
 endforeach()

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cli/scenario_runner.h"
+#include "model/error.h"
 #include "scenario/report.h"
 
 namespace hbal {
@@ -22,7 +23,7 @@ void PrintOutcome(const RunOutcome& outcome) {
   }
   std::printf("  qp solves %d, failed %d; control %.0f us, mj_step %.0f us (medians); "
               "realtime factor %.3f\n",
-              r.solves, r.failed_solves, Median(r.timing.control_us), Median(r.timing.step_us),
+              r.solves, r.failed_solves, r.timing.control_us.Median(), r.timing.step_us.Median(),
               r.timing.wall_seconds > 0 ? r.simulated / r.timing.wall_seconds : 0.0);
   const SolverCheckResult& c = r.solver_check;
   if (!c.us.empty()) {
@@ -65,20 +66,29 @@ void PrintOutcome(const RunOutcome& outcome) {
 
 }  // namespace
 
+void RequireNonEmpty(const std::string& command, const CLI::Option& option,
+                     const std::string& value) {
+  if (option.count() > 0 && value.empty()) {
+    throw Error(command + ": " + option.get_name() +
+                " is empty: name an output folder");
+  }
+}
+
 void AddRunCommand(CLI::App& app, int* exit_code) {
   auto request = std::make_shared<RunRequest>();
   auto no_render = std::make_shared<bool>(false);
   auto no_plots = std::make_shared<bool>(false);
   CLI::App* run = app.add_subcommand("run", "run a scenario and judge its expectations");
   run->add_option("scenario", request->scenario, "scenario YAML file")->required();
-  run->add_option("--out", request->out, "output folder (default renders/NAME)");
+  CLI::Option* out = run->add_option("--out", request->out, "output folder (default renders/NAME)");
   run->add_flag("--no-render", *no_render, "skip snapshots, filmstrip and video");
   run->add_flag("--no-plots", *no_plots, "skip the plots");
   run->add_option("--set", request->overrides,
                   "KEY=VALUE: set a key of the scenario (a dot path: duration, "
                   "pushes.0.force, controllers.0.w_c), VALUE in yaml; repeatable")
       ->allow_extra_args(false);
-  run->callback([request, no_render, no_plots, exit_code] {
+  run->callback([request, no_render, no_plots, exit_code, out] {
+    RequireNonEmpty("run", *out, request->out);
     request->render = !*no_render;
     request->plots = !*no_plots;
     RunOutcome outcome = RunScenarioFile(*request);
@@ -93,12 +103,14 @@ void AddCheckCommand(CLI::App& app, int* exit_code) {
   auto out_root = std::make_shared<std::string>("renders");
   CLI::App* check = app.add_subcommand("check", "run several scenarios and print a table");
   check->add_option("scenarios", *files, "scenario YAML files")->required();
-  check->add_option("--out-root", *out_root, "outputs go to OUT_ROOT/NAME (default renders)");
+  CLI::Option* root =
+      check->add_option("--out-root", *out_root, "outputs go to OUT_ROOT/NAME (default renders)");
   check->add_flag("--render", *render, "also render snapshots and video");
   auto overrides = std::make_shared<std::vector<std::string>>();
   check->add_option("--set", *overrides, "KEY=VALUE, as for run, set in every scenario")
       ->allow_extra_args(false);
-  check->callback([files, render, out_root, overrides, exit_code] {
+  check->callback([files, render, out_root, overrides, exit_code, root] {
+    RequireNonEmpty("check", *root, *out_root);
     std::vector<RunOutcome> outcomes;
     for (const std::string& file : *files) {
       RunRequest request;

@@ -84,12 +84,41 @@ std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
       }
     }
   }
+  if (expect.q_within) {
+    // no exceedance counts as the whole duration
+    const double held = result.q_exceed_time >= 0 ? result.q_exceed_time : scenario.duration;
+    out.push_back({"q_within", held, expect.q_within->until, held >= expect.q_within->until});
+  }
+  if (expect.com_reached) {
+    const double at = result.com_reached_time;
+    out.push_back({"com_reached", at, expect.com_reached->by,
+                   at >= 0 && at <= expect.com_reached->by});
+  }
+  if (expect.recovered) {
+    const bool recovered = Recovered(expect, result);
+    out.push_back({"recovered", recovered ? 1.0 : 0.0, *expect.recovered ? 1.0 : 0.0,
+                   recovered == *expect.recovered});
+  }
+  // only when the other backend solved something: with solver_check 0 nothing is compared
+  const SolverCheckResult& check = result.solver_check;
+  if (expect.solver_agreement && !check.us.empty()) {
+    out.push_back(AtMost("solver_agreement", check.max_objective_difference,
+                         *expect.solver_agreement));
+  }
   if (expect.fall_time_min) {
     const double fall_time = result.fell ? result.fall_time : scenario.duration;
     out.push_back({"fall_time_min", fall_time, *expect.fall_time_min,
                    fall_time >= *expect.fall_time_min});
   }
   return out;
+}
+
+bool Recovered(const Expectations& expect, const RunResult& result) {
+  const EndWindow& end = result.end_window;
+  const Expectations::Recovery& limits = expect.recovery;
+  return !result.fell && end.controlled && end.capture_margin >= limits.capture_margin &&
+         end.tilt_max <= expect.tilt_threshold && end.q_max <= limits.q_max &&
+         end.qdot_max <= limits.qdot_max;
 }
 
 bool AllPassed(const std::vector<ExpectationResult>& expectations) {
@@ -102,25 +131,6 @@ double Percentile(std::vector<double> values, double q) {
   auto at = values.begin() + static_cast<long>(q * (values.size() - 1) + 0.5);
   std::nth_element(values.begin(), at, values.end());
   return *at;
-}
-
-void WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();
-    if (!out) {
-      std::remove(temporary.c_str());
-      throw Error(path + ": cannot write file");
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, path, error);
-  if (error) {
-    std::remove(temporary.c_str());
-    throw Error(path + ": cannot write file: " + error.message());
-  }
 }
 
 void WriteSummary(const Scenario& scenario, const RunResult& result,
@@ -154,10 +164,42 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
         {"normalised_rms", std::vector<double>(result.fidelity.begin(), result.fidelity.end())},
         {"overall", result.fidelity_overall},
         {"definition",
-         "rms over the controlled run of q_full - q_reduced, over max_t |q_reduced(t)|"}};
+         "the first controller's phase: rms over its controlled steps of q_full - q_reduced, "
+         "over max_t |q_reduced(t)|; every phase in fidelity_phases"}};
   } else {
-    json["fidelity"] = nullptr;  // the reduced model never moved: nothing to compare
+    json["fidelity"] = nullptr;  // the first phase's reason is in fidelity_phases
   }
+  json["fidelity_phases"] = nlohmann::json::array();
+  for (const PhaseFidelity& phase : result.fidelity_phases) {
+    nlohmann::json entry = {{"controller", scenario.controllers[phase.controller].name},
+                            {"start", Seconds(phase.start)},
+                            {"end", Seconds(phase.end)},
+                            {"steps", phase.steps},
+                            {"normalised_rms", nullptr},
+                            {"overall", nullptr}};
+    if (phase.overall >= 0) {
+      entry["normalised_rms"] =
+          std::vector<double>(phase.normalised_rms.begin(), phase.normalised_rms.end());
+      entry["overall"] = phase.overall;
+    } else {
+      entry["undefined_reason"] = phase.undefined_reason;
+    }
+    json["fidelity_phases"].push_back(entry);
+  }
+  const EndWindow& end = result.end_window;
+  json["q_exceed_time"] = result.q_exceed_time >= 0 ? nlohmann::json(Seconds(result.q_exceed_time))
+                                                    : nlohmann::json(nullptr);
+  json["com_error_min"] = result.com_error_min;
+  json["com_reached_time"] = result.com_reached_time >= 0
+                                 ? nlohmann::json(Seconds(result.com_reached_time))
+                                 : nlohmann::json(nullptr);
+  json["end_window"] = {{"seconds", Seconds(end.window)},
+                        {"controlled", end.controlled},
+                        {"q_max", end.q_max},
+                        {"qdot_max", end.qdot_max},
+                        {"tilt_max", end.tilt_max},
+                        {"capture_margin", end.capture_margin},
+                        {"recovered", Recovered(scenario.expect, result)}};
   json["switches"] = nlohmann::json::array();
   for (const SwitchEvent& event : result.switches) {
     json["switches"].push_back({{"time", Seconds(event.time)},
@@ -225,12 +267,12 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   json["models"] = nlohmann::json::array();
   for (const ReducedModel& model : result.models) json["models"].push_back(ModelSummary(model));
   const RunTiming& t = result.timing;
-  json["timing"] = {{"control_us_median", Median(t.control_us)},
-                    {"control_us_p99", Percentile(t.control_us, 0.99)},
-                    {"qp_us_median", Median(t.qp_us)},
-                    {"qp_us_p99", Percentile(t.qp_us, 0.99)},
+  json["timing"] = {{"control_us_median", t.control_us.Median()},
+                    {"control_us_p99", t.control_us.Quantile(0.99)},
+                    {"qp_us_median", t.qp_us.Median()},
+                    {"qp_us_p99", t.qp_us.Quantile(0.99)},
                     {"qp_solver", result.solver},
-                    {"step_us_median", Median(t.step_us)},
+                    {"step_us_median", t.step_us.Median()},
                     {"wall_seconds", t.wall_seconds},
                     {"realtime_factor",
                      t.wall_seconds > 0 ? result.simulated / t.wall_seconds : 0}};

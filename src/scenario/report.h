@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "model/output_file.h"  // WriteFileAtomically, for the callers of this header
 #include "scenario/scenario.h"
 #include "scenario/simulation.h"
 
@@ -23,6 +24,9 @@ struct ExpectationResult {
 std::vector<ExpectationResult> EvaluateExpectations(const Scenario& scenario,
                                                     const RunResult& result);
 bool AllPassed(const std::vector<ExpectationResult>& expectations);
+// expect.recovered's predicate (scenario.h): never fell and, over the run's end window, held
+// still, flat and with the capture point inside by the stated margin; hbal limit's "survived"
+bool Recovered(const Expectations& expect, const RunResult& result);
 
 // the q-quantile by nearest rank, q in [0, 1]; 0 for no values
 double Percentile(std::vector<double> values, double q);
@@ -33,8 +37,6 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
                   const std::vector<ExpectationResult>& expectations, const std::string& path);
 // trajectory.csv with a header row; atomic
 void WriteTrajectoryCsv(const Trajectory& trajectory, const std::string& path);
-// writes `text` to path.tmp and renames it to path; throws Error naming the path
-void WriteFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace hbal
 

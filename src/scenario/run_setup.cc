@@ -5,6 +5,7 @@
 #include "control/active_set_qp_solver.h"
 #include "control/ipopt_qp_solver.h"
 #include "model/error.h"
+#include "model/floor_contact.h"
 #include "scenario/poses.h"
 
 namespace hbal {
@@ -16,6 +17,15 @@ Robot LoadRobot(const Scenario& scenario) {
   } catch (const Error& e) {
     throw Error(scenario.path + ": robot: " + e.what());
   }
+}
+
+// the whole robot's com at a pose
+Eigen::Vector3d NominalCom(const Robot& robot, const Eigen::VectorXd& qpos) {
+  MjDataPtr data = robot.MakeData();
+  mju_copy(data->qpos, qpos.data(), robot.model()->nq);
+  mj_kinematics(robot.model(), data.get());
+  mj_comPos(robot.model(), data.get());
+  return Eigen::Map<const Eigen::Vector3d>(data->subtree_com);
 }
 
 // a controller per spec, each on the model derived at its nominal pose (which may name an
@@ -39,6 +49,7 @@ void BuildControllers(const Scenario& scenario, RunSetup* setup) {
     } catch (const Error& e) {
       FailAt(scenario, spec.line, "controller '" + spec.name + "': " + e.what());
     }
+    setup->nominal_coms.push_back(NominalCom(robot, setup->models.back().qpos0));
     setup->contact_sets.push_back(setup->models.back().contact_bodies);
     for (int body : setup->contact_sets.back()) setup->feet.insert(body);
     setup->k_max = std::max(setup->k_max, setup->models.back().k);
@@ -84,6 +95,25 @@ void ResolveBodies(const Scenario& scenario, RunSetup* setup) {
   }
 }
 
+// the first controller's contact bodies stand on the floor at the initial pose (a later
+// controller's may be in the air until it lands)
+void CheckFirstContactsOnFloor(const Scenario& scenario, const RunSetup& setup) {
+  Eigen::VectorXd initial;
+  try {
+    initial = ResolvePose(setup.robot, scenario.initial_pose, scenario.controllers[0].contacts, {});
+  } catch (const Error& e) {
+    FailAt(scenario, std::max(1, scenario.initial_pose.line),
+           std::string("initial_pose: ") + e.what());
+  }
+  MjDataPtr scratch = setup.robot.MakeData();
+  try {
+    CheckContactsOnFloor(setup.robot.model(), scratch.get(), initial, setup.contact_sets[0]);
+  } catch (const Error& e) {
+    FailAt(scenario, scenario.controllers[0].line,
+           "controller '" + scenario.controllers[0].name + "': at the initial pose: " + e.what());
+  }
+}
+
 }  // namespace
 
 void FailAt(const Scenario& scenario, int line, const std::string& message) {
@@ -106,6 +136,7 @@ RunSetup BuildRunSetup(const Scenario& scenario) {
   setup.root_body = m->jnt_bodyid[0];
   BuildControllers(scenario, &setup);
   ResolveBodies(scenario, &setup);
+  CheckFirstContactsOnFloor(scenario, setup);
   return setup;
 }
 

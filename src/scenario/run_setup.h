@@ -32,6 +32,7 @@ struct RunSetup {
   std::vector<int> tracked;                    // feet, then bodies named in expect.forward_min
   std::vector<int> push_bodies;                // one per push
   int k_max = 0;                               // the largest order
+  std::vector<Eigen::Vector3d> nominal_coms;   // the com at each controller's nominal pose
   std::optional<ControllerSequence> sequence;
 };
 

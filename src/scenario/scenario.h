@@ -3,6 +3,7 @@
 #ifndef HBAL_SCENARIO_SCENARIO_H_
 #define HBAL_SCENARIO_SCENARIO_H_
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <utility>
@@ -27,6 +28,12 @@ struct PoseRef {
   int line = 0;
 };
 
+// the default sample count of eq. (23) at order k: 20, or 2k + 2 when that is more (the fit
+// needs at least 2k samples, in ± pairs; two more than that leave it overdetermined)
+inline int DefaultSamples(int order) {
+  return std::max(20, 2 * std::min(std::max(order, 0), 1 << 20) + 2);
+}
+
 struct ControllerSpec {
   std::string name = "balance";
   PoseRef nominal_pose;                    // θ₀ of the model and θ_ref of eq. (31)
@@ -34,7 +41,7 @@ struct ControllerSpec {
   int order = 5;                           // k
   std::string method = "sampled";          // how Ĝ, Ĉ are computed
   std::string solver = "active_set";       // torque optimisation backend: active_set or ipopt
-  SamplingOptions sampling;
+  SamplingOptions sampling;                // samples: DefaultSamples(order) unless given
   ControlParameters parameters;
   int line = 0;  // where it stands in the file, for errors found later
 };
@@ -82,6 +89,33 @@ struct Expectations {
   // bodies that must each carry more than switching.land_force at the end
   std::vector<std::string> final_support;
   double tilt_threshold = 0.02;         // rad: a sole tilted more than this is off the floor
+  // recovered: never fell, and over the last `window` s of the run, controlled throughout,
+  // |q| and |q̇| under their limits and every contact sole within tilt_threshold, and at the end
+  // the capture point inside the support polygon by capture_margin (report.h, README)
+  std::optional<bool> recovered;
+  // what a working controller achieves before a fall it cannot prevent: |q| ≤ limit at every
+  // t < until; the com within `within` m of the running controller's nominal com by `by` s
+  struct QWithin {
+    double limit = 0, until = 0;
+  };
+  std::optional<QWithin> q_within;
+  struct ComReached {
+    double within = 0, by = 0;
+  };
+  std::optional<ComReached> com_reached;
+  // defaults (measured on robot A's nine standing scenarios, README "Expectations"): at most
+  // |q| 0.020 and |q̇| 0.037 over the last 0.5 s, capture margin at least 0.081 m at the end;
+  // a run 0.15 s before its fall has |q| > 0.5
+  struct Recovery {
+    double window = 0.5;           // s
+    double capture_margin = 0.01;  // m
+    double q_max = 0.05;           // |q| over the window
+    double qdot_max = 0.1;         // |q̇| over the window, 1/s
+  } recovery;
+  // the other qp backend's objective on the checked problems within this of the controller's
+  // (relative, max(1, |objective|)): measured at most 1.2e-12 over the scenarios, so 1e-6 is
+  // far above round-off and far below a wrong answer; none: off (solver_agreement: false)
+  std::optional<double> solver_agreement = 1e-6;
 };
 
 struct RenderSpec {

@@ -1,5 +1,7 @@
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <map>
 #include <set>
 #include <string>
 
@@ -25,6 +27,9 @@ class MapReader {
     throw Error(file_ + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
   }
   int line() const { return node_.Mark().line + 1; }
+  [[noreturn]] void FailLine(int line, const std::string& message) const {
+    throw Error(file_ + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
+  }
   bool Has(const std::string& key) {
     known_.insert(key);
     return static_cast<bool>(node_[key]);
@@ -108,6 +113,44 @@ class MapReader {
   std::string file_;
   std::set<std::string> known_;
 };
+
+// a scenario's length: 10 steps of the humanoid's 1 ms at least (a shorter run judges nothing);
+// 1e5 s at most, 1e8 steps, more than a day of computing at a realtime factor near 1 (README,
+// Speed): a longer one is a typo (1e12 would run for ever)
+constexpr double kMinDuration = 0.01, kMaxDuration = 1e5;
+// the nodes a scenario may hold, aliases counted each time they are used
+constexpr long kMaxNodes = 1000000;
+
+// every map in the tree: its keys are names, none given twice (yaml-cpp would keep both and
+// read the first)
+void CheckKeys(const YAML::Node& node, const std::string& file, long* budget) {
+  auto fail = [&](const YAML::Node& at, const std::string& message) {
+    const int line = at.Mark().line + 1;
+    throw Error(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
+  };
+  if (--*budget < 0) {
+    fail(node, "more than " + std::to_string(kMaxNodes) + " values (aliases repeated?)");
+  }
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) CheckKeys(item, file, budget);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::map<std::string, int> lines;
+  for (const auto& entry : node) {
+    if (!entry.first.IsScalar()) fail(entry.first, "a key must be a name, not a list or a map");
+    const std::string& key = entry.first.Scalar();
+    const int line = entry.first.Mark().line + 1;
+    const auto [first, fresh] = lines.emplace(key, line);
+    if (!fresh) {
+      fail(entry.first, "key '" + key + "' given twice" +
+                            (first->second > 0 ? " (first at line " +
+                                                     std::to_string(first->second) + ")"
+                                               : ""));
+    }
+    CheckKeys(entry.second, file, budget);
+  }
+}
 
 PoseRef ReadPose(const YAML::Node& node, const std::string& file, const std::string& key) {
   PoseRef pose;
@@ -205,6 +248,7 @@ ControllerSpec ReadController(const YAML::Node& node, const std::string& file) {
   if (spec.solver != "ipopt" && spec.solver != "active_set") {
     r.Fail(r.Get("solver"), "'solver' must be active_set or ipopt");
   }
+  spec.sampling.samples = DefaultSamples(spec.order);
   r.ReadInt("samples", &spec.sampling.samples);
   r.ReadPositive("magnitude", &spec.sampling.magnitude);
   if (r.Has("seed")) {
@@ -283,6 +327,51 @@ Expectations ReadExpectations(const YAML::Node& node, const std::string& file) {
     expect.final_support = r.Strings(r.Get("final_support"), "final_support");
   }
   r.ReadPositive("tilt_threshold", &expect.tilt_threshold);
+  if (r.Has("recovered")) {
+    bool recovered = true;
+    r.ReadBool("recovered", &recovered);
+    expect.recovered = recovered;
+  }
+  if (r.Has("q_within")) {
+    MapReader within(r.Get("q_within"), file, "'q_within'");
+    Expectations::QWithin value;
+    within.Required("limit");
+    within.ReadPositive("limit", &value.limit);
+    within.Required("until");
+    within.ReadPositive("until", &value.until);
+    within.RejectUnknownKeys();
+    expect.q_within = value;
+  }
+  if (r.Has("com_reached")) {
+    MapReader reached(r.Get("com_reached"), file, "'com_reached'");
+    Expectations::ComReached value;
+    reached.Required("within");
+    reached.ReadPositive("within", &value.within);
+    reached.Required("by");
+    reached.ReadPositive("by", &value.by);
+    reached.RejectUnknownKeys();
+    expect.com_reached = value;
+  }
+  if (r.Has("recovery")) {
+    MapReader limits(r.Get("recovery"), file, "'recovery'");
+    limits.ReadPositive("window", &expect.recovery.window);
+    limits.ReadNumber("capture_margin", &expect.recovery.capture_margin);
+    limits.ReadPositive("q_max", &expect.recovery.q_max);
+    limits.ReadPositive("qdot_max", &expect.recovery.qdot_max);
+    limits.RejectUnknownKeys();
+  }
+  if (r.Has("solver_agreement")) {
+    // a tolerance, or false: off
+    const YAML::Node value = r.Get("solver_agreement");
+    bool on = true;
+    if (YAML::convert<bool>::decode(value, on) && !on) {
+      expect.solver_agreement.reset();
+    } else {
+      double tolerance = 0;
+      r.ReadPositive("solver_agreement", &tolerance);
+      expect.solver_agreement = tolerance;
+    }
+  }
   r.RejectUnknownKeys();
   return expect;
 }
@@ -315,11 +404,28 @@ RenderSpec ReadRender(const YAML::Node& node, const std::string& file) {
     r.Fail(node, "'width' and 'height' must be within 16..4096");
   }
   r.ReadBool("video", &render.video);
+  // the video's h.264 (yuv420p) halves both sides
+  if (render.video) {
+    for (const char* key : {"width", "height"}) {
+      const int size = std::string(key) == "width" ? render.width : render.height;
+      if (size % 2 != 0) {
+        r.Fail(r.Has(key) ? r.Get(key) : node,
+               "'" + std::string(key) + "' must be even for the video (video: true), not " +
+                   std::to_string(size));
+      }
+    }
+  }
   r.ReadInt("fps", &render.fps);
   if (render.fps != 30 && render.fps != 60) r.Fail(r.Get("fps"), "'fps' must be 30 or 60");
   r.ReadString("camera", &render.camera);
   r.RejectUnknownKeys();
   return render;
+}
+
+std::string Seconds(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", seconds);
+  return text;
 }
 
 // the scenario in root, read and checked
@@ -343,7 +449,14 @@ Scenario ReadScenario(const YAML::Node& root, const std::string& path) {
   }
   scenario.robot = robot_path.lexically_normal().string();
   scenario.duration = r.Number(r.Required("duration"), "duration");
-  if (!(scenario.duration > 0)) r.Fail(r.Get("duration"), "'duration' must be positive");
+  if (!(scenario.duration >= kMinDuration)) {
+    r.Fail(r.Get("duration"), "'duration' must be at least 0.01 s (10 steps of 1 ms), not " +
+                                  r.Get("duration").as<std::string>());
+  }
+  if (scenario.duration > kMaxDuration) {
+    r.Fail(r.Get("duration"), "'duration' must be at most 1e5 s, not " +
+                                  r.Get("duration").as<std::string>());
+  }
   if (r.Has("initial_pose")) {
     scenario.initial_pose = ReadPose(r.Get("initial_pose"), path, "initial_pose");
   }
@@ -362,6 +475,13 @@ Scenario ReadScenario(const YAML::Node& root, const std::string& path) {
     YAML::Node pushes = r.Get("pushes");
     if (!pushes.IsSequence()) r.Fail(pushes, "'pushes' must be a list");
     for (const YAML::Node& node : pushes) scenario.pushes.push_back(ReadPush(node, path));
+    for (const PushSpec& push : scenario.pushes) {
+      if (push.start >= scenario.duration) {
+        r.FailLine(push.line, "the push starts at " + Seconds(push.start) +
+                                  " s, when the run has ended (duration " +
+                                  Seconds(scenario.duration) + " s)");
+      }
+    }
   }
   if (r.Has("switching")) scenario.switching = ReadSwitching(r.Get("switching"), path);
   if (r.Has("expect")) scenario.expect = ReadExpectations(r.Get("expect"), path);
@@ -378,13 +498,21 @@ Scenario ReadScenario(const YAML::Node& root, const std::string& path) {
 }  // namespace
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
-  if (!std::filesystem::is_regular_file(path)) throw Error(path + ": cannot open file");
+  std::error_code error;  // a path over PATH_MAX, say
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw Error(path + ": cannot open file" + (error ? ": " + error.message() : ""));
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
   } catch (const YAML::Exception& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+    // yaml-cpp's depth guard says "bad file", with the place it gave up
+    const bool deep = e.msg == YAML::ErrorMsg::BAD_FILE && !e.mark.is_null();
+    throw Error(path + (e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1)) + ": " +
+                (deep ? "lists and maps nested too deeply" : e.msg));
   }
+  long budget = kMaxNodes;
+  CheckKeys(root, path, &budget);
   if (overrides.empty()) return ReadScenario(root, path);
   std::string given;
   for (const std::string& assignment : overrides) {

@@ -1,5 +1,6 @@
 #include "scenario/scenario_overrides.h"
 
+#include <algorithm>
 #include <cctype>
 #include <vector>
 
@@ -40,12 +41,48 @@ YAML::Node Unmarked(const YAML::Node& n) {
     }
     case YAML::NodeType::Map: {
       YAML::Node out(YAML::NodeType::Map);
-      for (const auto& entry : n) out[entry.first.Scalar()] = Unmarked(entry.second);
+      for (const auto& entry : n) {
+        // the file's keys are checked so by the loader: a name, once
+        if (!entry.first.IsScalar()) throw Error("a key must be a name, not a list or a map");
+        if (out[entry.first.Scalar()]) {
+          throw Error("key '" + entry.first.Scalar() + "' given twice");
+        }
+        out[entry.first.Scalar()] = Unmarked(entry.second);
+      }
       return out;
     }
     default:
       return YAML::Node();
   }
+}
+
+// the key with its first `*` step replaced by each index of the list there ("controllers.*.w_u"
+// gives controllers.0.w_u, controllers.1.w_u, ...); empty when the key has no `*`
+std::vector<std::string> ExpandWildcard(const YAML::Node& root, const std::vector<std::string>& parts,
+                                        const std::string& where) {
+  const auto star = std::find(parts.begin(), parts.end(), "*");
+  if (star == parts.end()) return {};
+  YAML::Node node = root;
+  std::string path;
+  for (auto part = parts.begin(); part != star; ++part) {
+    path += (path.empty() ? "" : ".") + *part;
+    node.reset(node.IsSequence() && IsIndex(*part) && std::stoul(*part) < node.size()
+                   ? node[std::stoul(*part)]
+                   : node.IsMap() && node[*part] ? node[*part] : YAML::Node());
+    if (!node.IsDefined() || node.IsNull()) throw Error(where + ": no '" + path + "' to expand");
+  }
+  if (!node.IsSequence()) {
+    throw Error(where + ": '*' stands for every entry of a list; '" + path + "' is no list");
+  }
+  std::vector<std::string> keys;
+  for (size_t index = 0; index < node.size(); ++index) {
+    std::string key;
+    for (auto part = parts.begin(); part != parts.end(); ++part) {
+      key += (key.empty() ? "" : ".") + (part == star ? std::to_string(index) : *part);
+    }
+    keys.push_back(key);
+  }
+  return keys;
 }
 
 }  // namespace
@@ -55,11 +92,20 @@ void ApplyOverride(YAML::Node root, const std::string& assignment) {
   const size_t equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0) throw Error(where + ": expected KEY=VALUE");
   const std::vector<std::string> parts = Split(assignment.substr(0, equals));
+  const std::vector<std::string> expanded = ExpandWildcard(root, parts, where);
+  if (!expanded.empty() || std::find(parts.begin(), parts.end(), "*") != parts.end()) {
+    for (const std::string& key : expanded) {
+      ApplyOverride(root, key + assignment.substr(equals));
+    }
+    return;
+  }
   YAML::Node value;
   try {
     value = Unmarked(YAML::Load(assignment.substr(equals + 1)));
   } catch (const YAML::Exception& e) {
     throw Error(where + ": the value is not yaml: " + e.msg);
+  } catch (const Error& e) {
+    throw Error(where + ": " + e.what());
   }
   std::string path;
   YAML::Node node = root;

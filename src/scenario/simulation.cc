@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "control/balance_controller.h"
@@ -52,29 +53,91 @@ Eigen::VectorXd InitialPose(const Scenario& scenario, const Robot& robot) {
   }
 }
 
-// the full robot's q against the reduced model's, over the controlled run of the first controller
+// the full robot's q against the reduced model's, over one controller's phase
 class FidelityMeter {
  public:
-  explicit FidelityMeter(int k) : sum_(Eigen::VectorXd::Zero(k)) {}
-  void Add(const Eigen::VectorXd& q_full, const Eigen::VectorXd& q_reduced) {
+  FidelityMeter(int controller, int k) : sum_(Eigen::VectorXd::Zero(k)) {
+    phase_.controller = controller;
+  }
+  void Add(double time, const Eigen::VectorXd& q_full, const Eigen::VectorXd& q_reduced) {
     const Eigen::VectorXd difference = q_full - q_reduced;
     sum_ += difference.cwiseAbs2();
     difference_sum_ += difference.squaredNorm();
     reduced_norm_max_ = std::max(reduced_norm_max_, q_reduced.norm());
-    ++steps_;
+    if (phase_.steps == 0) phase_.start = time;
+    phase_.end = time;
+    ++phase_.steps;
   }
-  // undefined when the reduced model never moves (a push it does not see, from rest)
-  void Report(RunResult* result) const {
-    if (steps_ == 0 || reduced_norm_max_ <= 1e-9) return;
-    result->fidelity = (sum_ / steps_).cwiseSqrt() / reduced_norm_max_;
-    result->fidelity_overall = std::sqrt(difference_sum_ / steps_) / reduced_norm_max_;
+  // undefined when no step was compared, or the reduced model never moved (a push it does not
+  // see, from rest)
+  PhaseFidelity Result() const {
+    PhaseFidelity phase = phase_;
+    if (phase.steps == 0) {
+      phase.undefined_reason = "no controlled step";
+    } else if (reduced_norm_max_ <= 1e-9) {
+      phase.undefined_reason = "the reduced model did not move (no disturbance enters eq. 3)";
+    } else {
+      phase.normalised_rms = (sum_ / phase.steps).cwiseSqrt() / reduced_norm_max_;
+      phase.overall = std::sqrt(difference_sum_ / phase.steps) / reduced_norm_max_;
+    }
+    return phase;
   }
 
  private:
+  PhaseFidelity phase_;
   Eigen::VectorXd sum_;
   double difference_sum_ = 0, reduced_norm_max_ = 0;
-  long steps_ = 0;
 };
+
+// the reduced model of a controller under its own lqr and observer, from the measured state
+std::unique_ptr<ReducedSimulation> StartReducedSimulation(const BalanceController& controller,
+                                                          const ControllerSpec& spec,
+                                                          const mjModel* m, const mjData* d) {
+  const ReducedModel& model = controller.model();
+  auto reduced = std::make_unique<ReducedSimulation>(
+      model.A, model.B, controller.lqr(), m->opt.timestep, spec.parameters.observer_poles[0],
+      spec.parameters.observer_poles[1]);
+  Eigen::VectorXd x0(2 * model.k);
+  x0 << model.ReducedCoordinates(m, Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq)),
+      model.U.transpose() * Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv);
+  reduced->Reset(x0);
+  return reduced;
+}
+
+// the com against the running controller's nominal com (d after mj_comPos: mj_step2's
+// kinematics hold subtree_com)
+void RecordComError(const mjData* d, const Eigen::Vector3d& nominal, double time,
+                    const Scenario& scenario, RunResult* result) {
+  const double error = (Eigen::Map<const Eigen::Vector3d>(d->subtree_com) - nominal).norm();
+  if (result->com_error_min < 0 || error < result->com_error_min) result->com_error_min = error;
+  const auto& reached = scenario.expect.com_reached;
+  if (reached && error <= reached->within && result->com_reached_time < 0) {
+    result->com_reached_time = time;
+  }
+}
+
+// the first phase is the run's headline fidelity (summary.json fidelity)
+void ReportFidelity(const std::vector<PhaseFidelity>& phases, RunResult* result) {
+  result->fidelity_phases = phases;
+  if (phases.empty() || phases[0].overall < 0) return;
+  result->fidelity = phases[0].normalised_rms;
+  result->fidelity_overall = phases[0].overall;
+}
+
+// the last window of the run, for expect.recovered: |q|, |q̇| and the soles' tilt
+void RecordEndWindow(const mjModel* m, const mjData* d, const ReducedModel& model,
+                     const Eigen::VectorXd& q, bool controlled, bool first, EndWindow* window) {
+  double tilt = 0;
+  for (int body : model.contact_bodies) {
+    tilt = std::max(tilt, std::acos(std::clamp(d->xmat[9 * body + 8], -1.0, 1.0)));
+  }
+  const double qdot =
+      (model.U.transpose() * Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv)).norm();
+  window->q_max = first ? q.norm() : std::max(window->q_max, q.norm());
+  window->qdot_max = first ? qdot : std::max(window->qdot_max, qdot);
+  window->tilt_max = first ? tilt : std::max(window->tilt_max, tilt);
+  window->controlled = (first || window->controlled) && controlled;
+}
 
 // the largest |τ| applied, its actuator and time
 void RecordTorque(const mjModel* m, const Eigen::VectorXd& tau, double time, RunResult* result) {
@@ -177,28 +240,23 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   for (BalanceController& c : controllers) c.set_qp_log(callbacks.qp_log);
   SolverCheck solver_check(&MakeSolver, scenario.solver_check, dt);
   std::vector<LoggedQp> check_log;  // the checked step's problem, without callbacks.qp_log
-  // the reduced model under the first controller's lqr and observer, from the same start
-  const ReducedModel& first_model = controller->model();
-  const ControllerSpec& first = scenario.controllers[0];
-  ReducedSimulation reduced(first_model.A, first_model.B, controller->lqr(), dt,
-                            first.parameters.observer_poles[0], first.parameters.observer_poles[1]);
-  {
-    Eigen::VectorXd x0(2 * first_model.k);
-    x0 << first_model.ReducedCoordinates(m, initial),
-        first_model.U.transpose() * Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv);
-    reduced.Reset(x0);
-  }
-  FidelityMeter fidelity(first_model.k);
-  result.solver = first.solver;
+  // each controller's reduced model under its lqr and observer, from the state it starts at
+  std::unique_ptr<ReducedSimulation> reduced =
+      StartReducedSimulation(*controller, scenario.controllers[0], m, d);
+  std::vector<PhaseFidelity> phases;
+  auto fidelity = std::make_unique<FidelityMeter>(0, controller->model().k);
+  result.solver = scenario.controllers[0].solver;
 
   Trajectory& trajectory = result.trajectory;
   trajectory.columns = TrajectoryColumns(robot, setup.k_max, foot_list);
+  if (callbacks.on_columns) callbacks.on_columns(trajectory.columns);
   const long steps = std::lround(scenario.duration / dt);
   const int progress_every = std::max(1, static_cast<int>(std::lround(0.1 / dt)));
-  trajectory.rows.reserve(steps);
-  result.timing.control_us.reserve(steps);
-  result.timing.qp_us.reserve(steps);
-  result.timing.step_us.reserve(steps);
+  // the steps of expect.recovered's window: the last ones, at least one
+  const long window_steps = std::clamp(
+      std::lround(scenario.expect.recovery.window / dt), 1L, std::max(1L, steps));
+  result.end_window.window = window_steps * dt;
+  if (callbacks.keep_trajectory) trajectory.rows.reserve(steps);
   double wall_us = 0;
   FootForces forces;
 
@@ -226,12 +284,12 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
         ApplyPushes(m, d, scenario.pushes, setup.push_bodies, time);
     auto step2_start = std::chrono::steady_clock::now();
     mj_step2(m, d);
-    result.timing.step_us.push_back(step1_us + MicrosecondsSince(step2_start));
+    result.timing.step_us.Add(step1_us + MicrosecondsSince(step2_start));
     if (controlled) {
       // a logged step also formulates the full qp: not timed
       if (!checked) {
-        result.timing.control_us.push_back(control.total_us);
-        result.timing.qp_us.push_back(control.qp_us);
+        result.timing.control_us.Add(control.total_us);
+        result.timing.qp_us.Add(control.qp_us);
       }
       ++result.solves;
     }
@@ -257,16 +315,19 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     }
 
     // the record of `time`: mj_step2 left the kinematics and contact forces of that state.
-    // the reduced model runs one period on; it is compared only until the first switch
+    // the running controller's reduced model runs one period on
     RowInputs row;
-    if (active == 0) {
-      row.q_reduced = reduced.state().head(first_model.k);
-      reduced.Step();
-      if (controlled) fidelity.Add(control.y, row.q_reduced);
-    }
+    row.q_reduced = reduced->state().head(model.k);
+    reduced->Step();
+    if (controlled) fidelity->Add(time, control.y, row.q_reduced);
     const CapturePoint capture =
         MeasureCapturePoint(m, d, model.contact_bodies, result.capture_omega);
     if (controlled) RecordCapturePoint(capture, time, step == 0, &result);
+    if (step >= steps - window_steps) {
+      RecordEndWindow(m, d, model, control.y, controlled, step == steps - window_steps,
+                      &result.end_window);
+      result.end_window.capture_margin = capture.margin;
+    }
     forces = MeasureFootForces(m, d, foot_list);
     row.time = time;
     row.controller = active;
@@ -277,9 +338,16 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     row.forces = &forces;
     for (const PushArrow& arrow : arrows) row.push += arrow.force;
     row.theta = &theta;
-    trajectory.rows.push_back(TrajectoryRow(d, setup.root_body, setup.k_max, foot_list, row));
+    std::vector<double> values = TrajectoryRow(d, setup.root_body, setup.k_max, foot_list, row);
+    if (callbacks.on_row) callbacks.on_row(values);
+    if (callbacks.keep_trajectory) trajectory.rows.push_back(std::move(values));
 
     const double q_norm = control.y.norm();
+    if (scenario.expect.q_within && q_norm > scenario.expect.q_within->limit &&
+        result.q_exceed_time < 0) {
+      result.q_exceed_time = time;
+    }
+    if (controlled) RecordComError(d, setup.nominal_coms[active], time, scenario, &result);
     result.q_max = std::max(result.q_max, q_norm);
     result.final_q = q_norm;
     RecordTilt(d, model.contact_bodies, scenario.expect.tilt_threshold, time, dt, &result);
@@ -309,6 +377,9 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
         active = sequence.current();
         controller = &controllers[active];
         controller->Reset(d);
+        phases.push_back(fidelity->Result());
+        reduced = StartReducedSimulation(*controller, scenario.controllers[active], m, d);
+        fidelity = std::make_unique<FidelityMeter>(active, controller->model().k);
       }
     }
     if (callbacks.on_progress && (step + 1) % progress_every == 0) {
@@ -317,7 +388,8 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   }
   result.switches = sequence.switches();
   for (const BalanceController& c : controllers) result.failed_solves += c.failed_solves();
-  fidelity.Report(&result);
+  phases.push_back(fidelity->Result());
+  ReportFidelity(phases, &result);
   if (result.simulated > 0) RecordEnd(setup, d, start_x, forces, &result);
   result.timing.wall_seconds = wall_us * 1e-6;
   result.solver_check = solver_check.result();

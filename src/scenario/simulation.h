@@ -13,6 +13,7 @@
 #include "control/torque_optimization.h"
 #include "reduction/reduced_model.h"
 #include "scenario/controller_sequence.h"
+#include "scenario/duration_histogram.h"
 #include "scenario/measurements.h"
 #include "scenario/scenario.h"
 #include "scenario/solver_check.h"
@@ -21,11 +22,35 @@
 namespace hbal {
 
 struct RunTiming {
-  // of the controlled steps, except those logged for the solver check
-  std::vector<double> control_us;  // whole controller step
-  std::vector<double> qp_us;       // the torque optimisation alone
-  std::vector<double> step_us;     // mj_step1 + mj_step2
-  double wall_seconds = 0;         // the whole loop, callbacks excluded
+  // of the controlled steps, except those logged for the solver check; bounded in memory
+  DurationHistogram control_us;  // whole controller step
+  DurationHistogram qp_us;       // the torque optimisation alone
+  DurationHistogram step_us;     // mj_step1 + mj_step2
+  double wall_seconds = 0;       // the whole loop, callbacks excluded
+};
+
+// the reduced model (eq. 3) under one controller's lqr and observer, started from the measured
+// state when that controller takes over, against the measured q while it runs: per mode the
+// rms of q_full − q_reduced over the phase, over max_t |q_reduced(t)|
+struct PhaseFidelity {
+  int controller = 0;
+  double start = 0, end = 0;      // s, the phase's first and last compared step
+  long steps = 0;                 // compared steps (controlled ones)
+  Eigen::VectorXd normalised_rms;  // k; empty when undefined
+  double overall = -1;            // rms of |q_full − q_reduced| over max |q_reduced|; −1: none
+  // why overall is undefined: no controlled step, or the reduced model never moved (a push
+  // from rest: no disturbance enters eq. 3)
+  std::string undefined_reason;
+};
+
+// what expect.recovered judges (report.h): the last `window` seconds of the run
+struct EndWindow {
+  double window = 0;           // s, as long as the run's last steps cover
+  double q_max = 0;            // max |q| over it
+  double qdot_max = 0;         // max |q̇| = |Ûᵀθ̇| over it, 1/s in the modes' units
+  double tilt_max = 0;         // rad, the largest tilt of a contact sole over it
+  double capture_margin = 0;   // m, the capture point's margin at the end (negative outside)
+  bool controlled = false;     // the controller was on through it
 };
 
 struct RunResult {
@@ -41,11 +66,14 @@ struct RunResult {
   double first_tilt_time = -1;  // s: when a contact sole first tilted over it; −1: never
   double final_com_error = 0;    // m, |com − com of the last controller's nominal pose|
   double final_joint_error = 0;  // rad, max over hinges of |θ ⊖ θ_ref| at the end
-  // the reduced model under the same controller from the same start (first controller, until
-  // the first switch): per mode, the rms over that run of q_full − q_reduced, over
-  // max_t |q_reduced(t)|
+  // the first controller's phase (fidelity_phases[0]), as summary.json's fidelity
   Eigen::VectorXd fidelity;
   double fidelity_overall = -1;  // rms of |q_full − q_reduced| over max |q_reduced|; −1: none
+  std::vector<PhaseFidelity> fidelity_phases;  // one per phase run, in order
+  EndWindow end_window;
+  double q_exceed_time = -1;     // s: when |q| first exceeded expect.q_within's limit; −1: never
+  double com_error_min = -1;     // m: the closest the com came to the running nominal's, controlled
+  double com_reached_time = -1;  // s: when it first came within expect.com_reached's; −1: never
   int solves = 0, failed_solves = 0;
   std::string solver;  // the torque optimisation backend
   std::vector<ReducedModel> models;  // one per controller
@@ -79,6 +107,11 @@ struct RunCallbacks {
   std::function<void(double time, double duration)> on_progress;
   // every torque optimisation of the run, for cross-checking qp backends (nullptr: none)
   std::vector<LoggedQp>* qp_log = nullptr;
+  // the trajectory as it is made: the columns once, then every row (a run of any length in
+  // bounded memory when keep_trajectory is false)
+  std::function<void(const std::vector<std::string>& columns)> on_columns;
+  std::function<void(const std::vector<double>& row)> on_row;
+  bool keep_trajectory = true;  // RunResult::trajectory holds every row
 };
 
 // runs the whole duration; once the robot has fallen the controller is switched off (zero
