@@ -11,6 +11,7 @@
 #include "render/scenario_recorder.h"
 #include "scenario/simulation.h"
 #include "shoulder_push.h"
+#include "../tests/temp_dir.h"
 
 namespace hbal {
 namespace {
@@ -39,8 +40,9 @@ void BM_ShoulderPushRealtime(benchmark::State& state, bool render) {
   InstallMujocoErrorHandler();
   Scenario scenario = LoadScenario(SourcePath("scenarios/push_shoulder_k5.yaml"));
   scenario.solver_check = 0;  // the run as it controls, without the other backend's cross-check
-  const std::string folder =
-      (std::filesystem::temp_directory_path() / "hbal_bench_render").string();
+  // the pictures go to a fresh folder, removed with them when the benchmark ends
+  const testing::ScopedTempDir temp("bench_render");
+  const std::string folder = temp.path();
   double simulated = 0, wall = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();

@@ -19,6 +19,7 @@
 #include "model/robot.h"
 #include "model/sole.h"
 #include "reduction/reduced_model.h"
+#include "temp_dir.h"
 #include "test_paths.h"
 
 namespace hbal {
@@ -111,9 +112,9 @@ TEST_F(ModelsFigureTest, GeometryMarksTheContactFeetAndTheCom) {
 }
 
 TEST_F(ModelsFigureTest, WritesThePngAndNoTemporaryFiles) {
-  char folder[] = "/tmp/models_figure_test_XXXXXX";
-  ASSERT_NE(mkdtemp(folder), nullptr);
-  const std::string png = std::string(folder) + "/models.png";
+  const testing::ScopedTempDir temp("models_figure");
+  const std::string folder = temp.path();
+  const std::string png = folder + "/models.png";
   RenderModelsFigure(*robot_, *models_, titles_, png);
   ASSERT_TRUE(fs::exists(png));
   // tools/plot_models.py: 2.8 x 6.8 in per column at 100 dpi, saved without trimming
@@ -128,7 +129,6 @@ TEST_F(ModelsFigureTest, WritesThePngAndNoTemporaryFiles) {
     ++files;
   }
   EXPECT_EQ(files, 1);
-  fs::remove_all(folder);
 }
 
 TEST_F(ModelsFigureTest, ClearErrors) {

@@ -14,6 +14,7 @@
 
 #include "model/robot.h"
 #include "model/tangent.h"
+#include "temp_dir.h"
 #include "test_paths.h"
 
 namespace hbal {
@@ -167,7 +168,8 @@ class WeldedHumanoid {
  public:
   WeldedHumanoid(const Robot& robot, const VectorXd& qpos, const std::vector<int>& feet) {
     // mujoco resolves an include relative to the including file's folder
-    std::string folder = ::testing::TempDir();
+    const testing::ScopedTempDir temp("constrained_dynamics");
+    const std::string folder = temp.path();
     std::string include = std::filesystem::relative(testing::HumanoidPath(), folder).string();
     std::string xml = "<mujoco><include file=\"" + include +
                       "\"/><option><flag contact=\"disable\"/></option><equality>";
@@ -180,7 +182,6 @@ class WeldedHumanoid {
     std::string path = folder + "/welded_humanoid.xml";
     std::ofstream(path) << xml;
     robot_ = std::make_unique<Robot>(Robot::Load(path));
-    std::remove(path.c_str());
     mjModel* m = robot_->mutable_model();
     mjData* d = robot_->data();
     // weld each foot where it is at qpos: relpose = the world's pose in the foot frame

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "model/error.h"
+#include "temp_dir.h"
 #include "test_paths.h"
 
 namespace hbal {
@@ -85,7 +86,8 @@ TEST(RobotTest, MissingFileIsAnError) {
 }
 
 TEST(RobotTest, MalformedXmlGivesMujocosMessageWithTheLine) {
-  std::string path = ::testing::TempDir() + "/broken.xml";
+  const testing::ScopedTempDir folder("robot");
+  const std::string path = folder.File("broken.xml");
   std::ofstream(path) << "<mujoco>\n  <worldbody>\n    <body name='a'>\n  </worldbody>\n";
   try {
     Robot::Load(path);
@@ -96,7 +98,6 @@ TEST(RobotTest, MalformedXmlGivesMujocosMessageWithTheLine) {
     EXPECT_NE(message.find("Line number=3"), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }
-  std::remove(path.c_str());
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include "model/error.h"
 #include "model/robot.h"
+#include "temp_dir.h"
 #include "test_paths.h"
 
 namespace hbal {
@@ -18,9 +19,10 @@ namespace {
 class TipBoundBlockTest : public ::testing::Test {
  protected:
   TipBoundBlockTest() {
-    // a file per test: ctest runs the cases of this fixture in parallel processes
-    const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    const std::string path = ::testing::TempDir() + "/tip_block_" + test + ".xml";
+    // a folder per test (ctest runs the cases of this fixture in parallel processes), gone
+    // once the robot is loaded
+    const testing::ScopedTempDir folder("tip_bound");
+    const std::string path = folder.File("block.xml");
     std::ofstream(path) << R"(<mujoco>
   <option timestep="0.001"/>
   <worldbody>

@@ -8,6 +8,7 @@
 #include "model/error.h"
 #include "scenario/scenario.h"
 #include "scenario/simulation.h"
+#include "temp_dir.h"
 #include "test_paths.h"
 
 namespace hbal {
@@ -35,10 +36,9 @@ std::string WriteScenario(const std::string& name, std::string text) {
   for (size_t at = text.find("ROBOT"); at != std::string::npos; at = text.find("ROBOT")) {
     text.replace(at, 5, robot);
   }
-  const std::string path =
-      (std::filesystem::temp_directory_path() / ("hbal_scenario_" + name + ".yaml")).string();
-  std::ofstream(path) << text;
-  return path;
+  // one folder for the test program's files, removed when it exits
+  static const testing::ScopedTempDir folder("scenario_loader");
+  return folder.Write(name + ".yaml", text);
 }
 
 std::string Replace(std::string text, const std::string& from, const std::string& to) {
