@@ -10,6 +10,7 @@
 #include <png.h>
 
 #include "model/error.h"
+#include "model/output_file.h"
 
 namespace hbal {
 namespace {
@@ -106,26 +107,14 @@ void WritePng(const Image& image, const std::string& path) {
       image.rgb.size() != 3 * static_cast<std::size_t>(image.width) * image.height) {
     throw Error(path + ": cannot write png of an empty or inconsistent image");
   }
-  const std::string tmp = path + ".tmp";
-  FilePtr file(std::fopen(tmp.c_str(), "wb"));
-  if (!file) throw Error(path + ": cannot write png (" + std::strerror(errno) + ")");
+  AtomicFile file(path);
   std::vector<unsigned char> pixels = image.rgb;  // libpng takes non-const rows
   std::vector<png_bytep> rows = RowPointers(pixels.data(), image.width, image.height);
   PngError error;
-  std::string reason;
-  if (!WriteStream(image.width, image.height, rows.data(), file.get(), &error)) {
-    reason = error.message;
-  } else if (std::fflush(file.get()) != 0 || std::ferror(file.get())) {
-    reason = std::strerror(errno);
+  if (!WriteStream(image.width, image.height, rows.data(), file.stream(), &error)) {
+    throw Error(path + ": cannot write png (" + error.message + ")");
   }
-  if (std::fclose(file.release()) != 0 && reason.empty()) reason = std::strerror(errno);
-  if (reason.empty() && std::rename(tmp.c_str(), path.c_str()) != 0) {
-    reason = std::strerror(errno);
-  }
-  if (!reason.empty()) {
-    std::remove(tmp.c_str());
-    throw Error(path + ": cannot write png (" + reason + ")");
-  }
+  file.Commit();
 }
 
 Image ReadPng(const std::string& path) {

@@ -8,8 +8,8 @@
 
 namespace hbal {
 
-// writes PATH.tmp, then renames it to path, so path is never half-written; throws Error
-// naming the path on failure and leaves no temporary file behind
+// writes a unique temporary beside path, then renames it to path (AtomicFile), so path is never
+// half-written; throws Error naming the path on failure and leaves no temporary file behind
 void WritePng(const Image& image, const std::string& path);
 
 // reads any 8-bit png as rgb (alpha dropped, grey expanded); throws Error naming the path

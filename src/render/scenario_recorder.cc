@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <utility>
 
 #include "model/error.h"
 #include "render/filmstrip.h"
@@ -38,9 +39,11 @@ Image HalfSize(const Image& image) {
 }
 
 ScenarioRecorder::ScenarioRecorder(const mjModel* m, const RenderSpec& spec,
-                                   const std::string& folder, double timestep)
+                                   const std::string& folder, double timestep,
+                                   FileHook before_write)
     : spec_(spec),
       folder_(folder),
+      before_write_(std::move(before_write)),
       half_step_(0.5 * timestep),
       renderer_(m, spec.width, spec.height, spec.camera) {
   std::error_code error;
@@ -48,6 +51,7 @@ ScenarioRecorder::ScenarioRecorder(const mjModel* m, const RenderSpec& spec,
   if (error) throw Error(folder_ + "/snapshots: cannot create folder: " + error.message());
   if (spec_.video) {
     output_.video = folder_ + "/video.mp4";
+    if (before_write_) before_write_(output_.video);
     video_ = std::make_unique<VideoWriter>(output_.video, spec_.width, spec_.height, spec_.fps);
   }
 }
@@ -71,7 +75,7 @@ void ScenarioRecorder::OnStep(double time, const mjModel*, const mjData* d,
     char name[64];
     std::snprintf(name, sizeof(name), "/snapshots/t_%05.2f.png", time);
     output_.snapshots.push_back(folder_ + name);
-    WritePng(image, output_.snapshots.back());
+    Write(image, output_.snapshots.back());
     snapshot_images_.push_back(HalfSize(image));
     next_snapshot_ = ++snapshot_index_ * spec_.snapshot_every;
   }
@@ -83,6 +87,11 @@ void ScenarioRecorder::OnStep(double time, const mjModel*, const mjData* d,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+void ScenarioRecorder::Write(const Image& image, const std::string& path) {
+  if (before_write_) before_write_(path);
+  WritePng(image, path);  // atomic: a unique temporary, renamed
+}
+
 RecorderOutput ScenarioRecorder::Finish() {
   if (video_) {
     video_->Finish();
@@ -90,7 +99,7 @@ RecorderOutput ScenarioRecorder::Finish() {
   }
   if (!snapshot_images_.empty()) {
     output_.filmstrip = folder_ + "/filmstrip.png";
-    WritePng(Filmstrip(snapshot_images_, kFilmstripColumns), output_.filmstrip);
+    Write(Filmstrip(snapshot_images_, kFilmstripColumns), output_.filmstrip);
   }
   return output_;
 }

@@ -3,6 +3,7 @@
 #ifndef HBAL_RENDER_SCENARIO_RECORDER_H_
 #define HBAL_RENDER_SCENARIO_RECORDER_H_
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,11 +26,16 @@ struct RecorderOutput {
   double render_seconds = 0;
 };
 
+// called with each file's path before the file is written (a run's manifest lists it first)
+using FileHook = std::function<void(const std::string& path)>;
+
 class ScenarioRecorder {
  public:
-  // writes into `folder`: snapshots/t_0.00.png ..., filmstrip.png, video.mp4
+  // writes into `folder`: snapshots/t_0.00.png ..., filmstrip.png, video.mp4, each through a
+  // unique temporary renamed into place (AtomicFile, VideoWriter), each first named to
+  // before_write when given
   ScenarioRecorder(const mjModel* m, const RenderSpec& spec, const std::string& folder,
-                   double timestep);
+                   double timestep, FileHook before_write = nullptr);
   // the RunCallbacks::on_step hook
   void OnStep(double time, const mjModel* m, const mjData* d,
               const std::vector<PushArrow>& pushes);
@@ -37,8 +43,12 @@ class ScenarioRecorder {
   RecorderOutput Finish();
 
  private:
+  // names path to the hook, then writes the png
+  void Write(const Image& image, const std::string& path);
+
   RenderSpec spec_;
   std::string folder_;
+  FileHook before_write_;
   double half_step_;
   OffscreenRenderer renderer_;
   std::unique_ptr<VideoWriter> video_;

@@ -1,25 +1,22 @@
 #include "render/video_writer.h"
 
-#include <csignal>
-#include <cstdlib>
-#include <cstring>
-#include <ctime>
-#include <fstream>
-#include <string>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
 #include "model/error.h"
+#include "model/output_file.h"
 
 namespace hbal {
 namespace {
-
-// single-quoted for /bin/sh
-std::string ShellQuoted(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 bool OnPath(const std::string& program) {
   const char* path = std::getenv("PATH");
@@ -45,82 +42,76 @@ std::string LastLine(const std::string& path) {
   return last;
 }
 
-// fwrite with SIGPIPE blocked for this thread, so a dead ffmpeg gives EPIPE instead of
-// killing the process; a SIGPIPE raised meanwhile is consumed before unblocking
-bool WriteAll(const unsigned char* data, std::size_t size, std::FILE* pipe) {
-  sigset_t pipe_set, old_set;
-  sigemptyset(&pipe_set);
-  sigaddset(&pipe_set, SIGPIPE);
-  pthread_sigmask(SIG_BLOCK, &pipe_set, &old_set);
-  const bool ok = std::fwrite(data, 1, size, pipe) == size && std::fflush(pipe) == 0;
-  sigset_t pending;
-  sigpending(&pending);
-  if (sigismember(&pending, SIGPIPE) && !sigismember(&old_set, SIGPIPE)) {
-    const timespec zero = {0, 0};
-    sigtimedwait(&pipe_set, nullptr, &zero);
-  }
-  pthread_sigmask(SIG_SETMASK, &old_set, nullptr);
-  return ok;
-}
-
 }  // namespace
 
 VideoWriter::VideoWriter(const std::string& path, int width, int height, double fps)
-    : path_(path), tmp_path_(path + ".tmp.mp4"), width_(width), height_(height) {
+    : path_(path), width_(width), height_(height) {
   if (width <= 0 || height <= 0 || width % 2 != 0 || height % 2 != 0) {
     throw Error(path + ": video size " + std::to_string(width) + "x" + std::to_string(height) +
                 " must be positive and even (yuv420p)");
   }
   if (!(fps > 0)) throw Error(path + ": video frame rate must be positive");
   if (!OnPath("ffmpeg")) throw Error(path + ": ffmpeg not found on PATH (apt-get install ffmpeg)");
-  char log_path[] = "/tmp/hbal_ffmpeg_XXXXXX";
-  const int log_fd = mkstemp(log_path);
-  if (log_fd < 0) throw Error(path + ": cannot create ffmpeg's log (" + std::strerror(errno) + ")");
-  close(log_fd);
-  log_path_ = log_path;
-  char rate[32];
-  std::snprintf(rate, sizeof(rate), "%.6g", fps);
-  const std::string command = "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
-                              std::to_string(width) + "x" + std::to_string(height) + " -r " + rate +
-                              " -i - -c:v libx264 -pix_fmt yuv420p -movflags +faststart " +
-                              ShellQuoted(tmp_path_) + " 2> " + ShellQuoted(log_path_);
-  pipe_ = popen(command.c_str(), "w");
-  if (!pipe_) {
-    const std::string reason = std::strerror(errno);
-    std::remove(log_path_.c_str());
-    throw Error(path + ": cannot start ffmpeg (" + reason + ")");
+  const size_t slash = path.rfind('/');
+  const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash + 1);
+  if (!std::filesystem::is_directory(folder)) throw Error(path + ": no such folder");
+  tmp_path_ = UniqueTemporaryPath(path);
+  try {
+    log_path_ = UniqueTemporaryPath(path + ".log");
+    char rate[32];
+    std::snprintf(rate, sizeof(rate), "%.6g", fps);
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    // the temporary's name has no .mp4 ending: the format is given
+    const std::vector<std::string> argv = {
+        "ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt",
+        "rgb24", "-s", size, "-r", rate, "-i", "pipe:0", "-c:v", "libx264", "-pix_fmt",
+        "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_path_};
+    SubprocessOptions options;
+    options.stdin_pipe = true;
+    options.stdout_file = log_path_;
+    options.stderr_file = log_path_;
+    options.stop_signal = SIGKILL;  // its output is a temporary we remove: no need to finish it
+    ffmpeg_ = std::make_unique<Subprocess>(argv, options);
+  } catch (const Error& e) {
+    DropTemporaries();
+    const std::string message = e.what();
+    throw Error(message.rfind(path, 0) == 0 ? message : path + ": " + message);
   }
 }
 
 VideoWriter::~VideoWriter() {
-  if (pipe_) {
-    Close();
-    std::remove(tmp_path_.c_str());
+  if (ffmpeg_) ffmpeg_->Stop();
+  DropTemporaries();
+}
+
+void VideoWriter::DropTemporaries() {
+  for (std::string* temporary : {&tmp_path_, &log_path_}) {
+    if (temporary->empty()) continue;
+    std::remove(temporary->c_str());
+    ReleaseTemporary(*temporary);
+    temporary->clear();
   }
 }
 
 std::string VideoWriter::Close() {
-  const int status = pclose(pipe_);
-  pipe_ = nullptr;
+  const ExitStatus status = ffmpeg_->Wait();
+  ffmpeg_.reset();
   const std::string log = LastLine(log_path_);
-  std::remove(log_path_.c_str());
-  if (status == -1) return std::string("cannot wait for ffmpeg (") + std::strerror(errno) + ")";
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  return "ffmpeg exited with status " + std::to_string(code) + (log.empty() ? "" : ": " + log);
+  if (status.ok()) return "";
+  return "ffmpeg " + status.Describe() + (log.empty() ? "" : ": " + log);
 }
 
 void VideoWriter::AddFrame(const Image& frame) {
-  if (!pipe_) throw Error(path_ + ": video already finished");
+  if (!ffmpeg_) throw Error(path_ + ": video already finished");
   if (frame.width != width_ || frame.height != height_ ||
       frame.rgb.size() != 3 * static_cast<std::size_t>(width_) * height_) {
     throw Error(path_ + ": frame " + std::to_string(frame.width) + "x" +
                 std::to_string(frame.height) + " differs from the video size " +
                 std::to_string(width_) + "x" + std::to_string(height_));
   }
-  if (!WriteAll(frame.rgb.data(), frame.rgb.size(), pipe_)) {
+  if (!ffmpeg_->Write(frame.rgb.data(), frame.rgb.size())) {
     std::string reason = Close();
-    std::remove(tmp_path_.c_str());
+    DropTemporaries();
     if (reason.empty()) reason = "ffmpeg stopped reading frames";
     throw Error(path_ + ": " + reason + " (after " + std::to_string(frames_) + " frames)");
   }
@@ -128,16 +119,14 @@ void VideoWriter::AddFrame(const Image& frame) {
 }
 
 void VideoWriter::Finish() {
-  if (!pipe_) throw Error(path_ + ": video already finished");
+  if (!ffmpeg_) throw Error(path_ + ": video already finished");
   std::string reason = Close();
   if (reason.empty() && frames_ == 0) reason = "no frames were added";
   if (reason.empty() && std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
     reason = std::string("cannot rename the temporary video (") + std::strerror(errno) + ")";
   }
-  if (!reason.empty()) {
-    std::remove(tmp_path_.c_str());
-    throw Error(path_ + ": " + reason);
-  }
+  DropTemporaries();
+  if (!reason.empty()) throw Error(path_ + ": " + reason);
 }
 
 }  // namespace hbal

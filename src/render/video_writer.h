@@ -1,19 +1,21 @@
-// mp4 video from rgb frames, encoded by the ffmpeg program through a pipe.
+// mp4 video from rgb frames, encoded by the ffmpeg program through a pipe to its stdin.
 #ifndef HBAL_RENDER_VIDEO_WRITER_H_
 #define HBAL_RENDER_VIDEO_WRITER_H_
 
-#include <cstdio>
+#include <memory>
 #include <string>
 
 #include "render/image.h"
+#include "render/subprocess.h"
 
 namespace hbal {
 
-// writes PATH.tmp.mp4 with libx264 (yuv420p, faststart) and renames it to path at Finish,
-// so path is never a half-written video. yuv420p needs an even width and height: the
-// constructor throws Error for odd sizes (render at an even size, e.g. 640x480).
-// without Finish, the destructor ends ffmpeg's input, waits for it and removes the temporary
-// file. ffmpeg's stderr goes to a /tmp log whose last line ends up in the error message.
+// ffmpeg (started with an argument vector, no shell) writes a unique temporary beside path
+// (UniqueTemporaryPath) with libx264 (yuv420p, faststart), renamed to path at Finish, so path is
+// never a half-written video. yuv420p needs an even width and height: the constructor throws
+// Error for odd sizes (render at an even size, e.g. 640x480). without Finish, the destructor
+// stops ffmpeg and removes the temporary. ffmpeg's stderr goes to a registered temporary beside
+// path, never /tmp, whose last line ends up in the error message.
 class VideoWriter {
  public:
   // throws Error when ffmpeg cannot be started or the size or rate is invalid
@@ -30,16 +32,19 @@ class VideoWriter {
   int frames() const { return frames_; }
 
  private:
-  // closes the pipe; "" when ffmpeg exited 0, else one line with its status and last error
+  // waits for ffmpeg and removes its log; "" when it exited 0, else one line with its status
+  // and last error
   std::string Close();
+  // removes and forgets the temporaries (the video unless renamed, and the log)
+  void DropTemporaries();
 
   std::string path_;
-  std::string tmp_path_;
+  std::string tmp_path_;  // ffmpeg's output
   std::string log_path_;  // ffmpeg's stderr, for the error message
   int width_;
   int height_;
   int frames_ = 0;
-  std::FILE* pipe_ = nullptr;
+  std::unique_ptr<Subprocess> ffmpeg_;
 };
 
 }  // namespace hbal

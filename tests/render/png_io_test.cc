@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <string>
@@ -17,6 +18,15 @@ namespace {
 
 bool Exists(const std::string& path) { return access(path.c_str(), F_OK) == 0; }
 
+// the names in dir beginning with '.': WritePng's temporaries (UniqueTemporaryPath)
+int Hidden(const std::string& dir) {
+  int n = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    n += entry.path().filename().string()[0] == '.';
+  }
+  return n;
+}
+
 // a fresh directory under /tmp, removed with its files at the end of the test
 class PngIoTest : public ::testing::Test {
  protected:
@@ -26,11 +36,8 @@ class PngIoTest : public ::testing::Test {
     dir_ = name;
   }
   void TearDown() override {
-    for (const char* f : {"/a.png", "/a.png.tmp", "/sub/a.png.tmp", "/bad.png"}) {
-      std::remove((dir_ + f).c_str());
-    }
-    rmdir((dir_ + "/sub").c_str());
-    rmdir(dir_.c_str());
+    EXPECT_EQ(Hidden(dir_), 0);  // no temporary left, whatever the test did
+    std::filesystem::remove_all(dir_);
   }
   std::string dir_;
 };
@@ -47,7 +54,7 @@ TEST_F(PngIoTest, WrittenPngReadsBackWithIdenticalBytes) {
   const Image image = Noise(37, 23);
   const std::string path = dir_ + "/a.png";
   WritePng(image, path);
-  EXPECT_FALSE(Exists(path + ".tmp"));
+  EXPECT_EQ(Hidden(dir_), 0);
   const Image back = ReadPng(path);
   EXPECT_EQ(back.width, 37);
   EXPECT_EQ(back.height, 23);
@@ -81,7 +88,7 @@ TEST_F(PngIoTest, MissingDirectoryThrowsNamingThePathAndLeavesNoFile) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
   EXPECT_FALSE(Exists(path));
-  EXPECT_FALSE(Exists(path + ".tmp"));
+  EXPECT_EQ(Hidden(dir_), 0);
 }
 
 TEST_F(PngIoTest, FailedRenameThrowsAndRemovesTheTemporaryFile) {
@@ -89,15 +96,15 @@ TEST_F(PngIoTest, FailedRenameThrowsAndRemovesTheTemporaryFile) {
   // (the tests run as root, so permissions cannot make a path unwritable)
   const std::string path = dir_ + "/sub";
   ASSERT_EQ(mkdir(path.c_str(), 0755), 0);
-  std::ofstream(path + "/a.png.tmp") << "x";
+  std::ofstream(path + "/inside") << "x";
   EXPECT_THROW(WritePng(Noise(4, 4), path), Error);
-  EXPECT_FALSE(Exists(path + ".tmp"));
+  EXPECT_EQ(Hidden(dir_), 0);
 }
 
 TEST_F(PngIoTest, InconsistentImageThrows) {
   Image image{4, 4, std::vector<unsigned char>(10)};
   EXPECT_THROW(WritePng(image, dir_ + "/a.png"), Error);
-  EXPECT_FALSE(Exists(dir_ + "/a.png.tmp"));
+  EXPECT_EQ(Hidden(dir_), 0);
 }
 
 TEST_F(PngIoTest, ReadingAFileThatIsNoPngThrowsNamingThePath) {

@@ -2,25 +2,42 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <memory>
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include "model/error.h"
+#include "model/output_file.h"
+#include "render/subprocess.h"
 
 namespace hbal {
 namespace {
 
 bool Exists(const std::string& path) { return access(path.c_str(), F_OK) == 0; }
 
-std::string Output(const std::string& command) {
-  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  std::string out;
-  char buffer[256];
-  while (pipe && std::fgets(buffer, sizeof(buffer), pipe.get())) out += buffer;
+// a program's stdout, run with an argument vector
+std::string Output(const std::vector<std::string>& argv) {
+  SubprocessOptions options;
+  options.stdout_pipe = true;
+  Subprocess program(argv, options);
+  std::string out = program.ReadStdout();
+  program.Wait();
   return out;
+}
+
+// the names in dir beginning with '.': the writer's temporaries (UniqueTemporaryPath)
+std::vector<std::string> Hidden(const std::string& dir) {
+  std::vector<std::string> names;
+  if (!std::filesystem::exists(dir)) return names;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename();
+    if (name[0] == '.') names.push_back(name);
+  }
+  return names;
 }
 
 // a grey frame with a white square that moves with i, so frames differ
@@ -43,9 +60,9 @@ class VideoWriterTest : public ::testing::Test {
     path_ = dir_ + "/clip.mp4";
   }
   void TearDown() override {
-    std::remove(path_.c_str());
-    std::remove((path_ + ".tmp.mp4").c_str());
-    rmdir(dir_.c_str());
+    EXPECT_EQ(Hidden(dir_), std::vector<std::string>{});  // no temporary left, whatever happened
+    EXPECT_EQ(RegisteredTemporaries(), 0);
+    std::filesystem::remove_all(dir_);
   }
   std::string dir_, path_;
 };
@@ -55,12 +72,12 @@ TEST_F(VideoWriterTest, TenFramesGiveAnH264Mp4OfTenFramesAtTheRequestedSize) {
   for (int i = 0; i < 10; ++i) video.AddFrame(Frame(160, 120, i));
   video.Finish();
   EXPECT_EQ(video.frames(), 10);
-  EXPECT_FALSE(Exists(path_ + ".tmp.mp4"));
+  EXPECT_EQ(Hidden(dir_), std::vector<std::string>{});
   // ffprobe decodes the stream and counts its frames: exact, an encoder drops none
-  const std::string probe = Output(
-      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-      "stream=codec_name,width,height,nb_read_frames -of csv=p=0 '" +
-      path_ + "'");
+  const std::string probe = Output({"ffprobe", "-v", "error", "-count_frames", "-select_streams",
+                                    "v:0", "-show_entries",
+                                    "stream=codec_name,width,height,nb_read_frames", "-of",
+                                    "csv=p=0", path_});
   EXPECT_EQ(probe, "h264,160,120,10\n");
 }
 
@@ -70,7 +87,7 @@ TEST_F(VideoWriterTest, DestructorWithoutFinishLeavesNoFile) {
     video.AddFrame(Frame(64, 48, 0));
   }
   EXPECT_FALSE(Exists(path_));
-  EXPECT_FALSE(Exists(path_ + ".tmp.mp4"));
+  EXPECT_EQ(Hidden(dir_), std::vector<std::string>{});
 }
 
 TEST_F(VideoWriterTest, OddSizeAndBadRateThrow) {
@@ -89,21 +106,42 @@ TEST_F(VideoWriterTest, FinishWithoutFramesThrowsAndLeavesNoFile) {
   VideoWriter video(path_, 64, 48, 10);
   EXPECT_THROW(video.Finish(), Error);
   EXPECT_FALSE(Exists(path_));
-  EXPECT_FALSE(Exists(path_ + ".tmp.mp4"));
+  EXPECT_EQ(Hidden(dir_), std::vector<std::string>{});
 }
 
-TEST_F(VideoWriterTest, FfmpegFailureGivesOneLineNamingThePath) {
-  // ffmpeg cannot create its output in a missing directory and exits non-zero
+TEST_F(VideoWriterTest, FfmpegFailureGivesOneLineNamingThePathStatusAndLastError) {
+  // an ffmpeg first on PATH that reads a little, says why it fails on stderr and exits 3
+  const std::string bin = dir_ + "/bin";
+  std::filesystem::create_directories(bin);
+  std::ofstream(bin + "/ffmpeg") << "#!/bin/sh\nhead -c 100 > /dev/null\n"
+                                    "echo 'first line' >&2\necho 'encoder exploded' >&2\nexit 3\n";
+  std::filesystem::permissions(bin + "/ffmpeg", std::filesystem::perms::owner_all);
+  const std::string old_path = std::getenv("PATH");
+  setenv("PATH", (bin + ":" + old_path).c_str(), 1);
+  try {
+    VideoWriter video(path_, 64, 48, 10);
+    for (int i = 0; i < 3; ++i) video.AddFrame(Frame(64, 48, i));
+    video.Finish();
+    ADD_FAILURE() << "no error for a failing ffmpeg";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(path_ + ": ffmpeg exited with status 3: encoder exploded", 0), 0u)
+        << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  setenv("PATH", old_path.c_str(), 1);
+  EXPECT_FALSE(Exists(path_));
+  std::filesystem::remove_all(bin);
+}
+
+TEST_F(VideoWriterTest, MissingFolderGivesOneLineNamingThePath) {
   const std::string path = dir_ + "/missing/clip.mp4";
   try {
     VideoWriter video(path, 64, 48, 10);
-    for (int i = 0; i < 3; ++i) video.AddFrame(Frame(64, 48, i));
-    video.Finish();
-    FAIL() << "no error for an unwritable output";
+    ADD_FAILURE() << "no error for a missing folder";
   } catch (const Error& e) {
     const std::string message = e.what();
-    EXPECT_EQ(message.rfind(path, 0), 0u) << message;
-    EXPECT_NE(message.find("ffmpeg exited with status"), std::string::npos) << message;
+    EXPECT_EQ(message.rfind(path + ": ", 0), 0u) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }
 }
