@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/error.h"
+#include "model/output_file.h"
 
 namespace hbal {
 namespace {
@@ -134,17 +135,7 @@ void SaveReducedModel(const ReducedModel& model, const std::string& path) {
   root["com_directions"] = MatrixJson(model.com_directions.transpose());
   root["dof_names"] = model.dof_names;
 
-  std::string temporary = path + ".tmp";
-  {
-    std::ofstream out(temporary);
-    if (!out) throw Error(path + ": cannot write");
-    out << root.dump(1) << "\n";
-    if (!out) throw Error(path + ": write failed");
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    throw Error(path + ": cannot rename " + temporary);
-  }
+  WriteFileAtomically(path, root.dump(1) + "\n");
 }
 
 ReducedModel LoadReducedModel(const std::string& path) {
