@@ -25,7 +25,23 @@ list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cc)
 add_library(hbal_cli ${cli_sources})
 target_include_directories(hbal_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hbal_cli PUBLIC hbal_render CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(hbal_cli PRIVATE HBAL_TOOLS_DIR="${HBAL_SOURCE_DIR}/tools")
 add_executable(hbal cli/main.cc)
 target_link_libraries(hbal PRIVATE hbal_cli)
 set_target_properties(hbal PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# the plot scripts beside the binary, where it looks for them (cli/tools_dir.h): copied to
+# BUILD/tools whenever one changes, installed to share/humanoid-balance/tools
+file(GLOB tool_scripts CONFIGURE_DEPENDS ${HBAL_SOURCE_DIR}/tools/*.py)
+set(tool_copies)
+foreach(script ${tool_scripts})
+  get_filename_component(script_name ${script} NAME)
+  add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/tools/${script_name}
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${script}
+                             ${CMAKE_BINARY_DIR}/tools/${script_name}
+                     DEPENDS ${script})
+  list(APPEND tool_copies ${CMAKE_BINARY_DIR}/tools/${script_name})
+endforeach()
+add_custom_target(hbal_tools ALL DEPENDS ${tool_copies})
+add_dependencies(hbal_cli hbal_tools)
+install(TARGETS hbal RUNTIME DESTINATION bin)
+install(FILES ${tool_scripts} DESTINATION share/humanoid-balance/tools)

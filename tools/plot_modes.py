@@ -2,6 +2,7 @@
 """the paper's fig. 2: reads the geometry hbal modes --render writes and draws one panel per mode."""
 import json
 import os
+import signal
 import sys
 
 import matplotlib
@@ -33,10 +34,17 @@ def robot_view(ax, x=0.0, y=0.0, half=0.35, top=1.6, zoom=1.4, bottom=0.0):
 
 
 def save(fig, png):
-    """writes to a temporary name and renames it: no half-written png."""
-    tmp = png + ".tmp.png"
-    fig.savefig(tmp, dpi=100)
-    os.replace(tmp, png)
+    """writes to a temporary name of this process's own and renames it: no half-written png;
+    the temporary removed on any error, or on SIGTERM (hbal stopped by a signal)."""
+    folder, name = os.path.split(png)
+    tmp = os.path.join(folder, ".%s.tmp.%d" % (name, os.getpid()))
+    try:
+        fig.savefig(tmp, dpi=100, format="png")
+        os.replace(tmp, png)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
 
 
 def main(geometry, png):
@@ -55,7 +63,9 @@ def main(geometry, png):
 
 
 def run(main):
-    """the command line of the figure scripts: GEOMETRY.json OUT.png."""
+    """the command line of the figure scripts: GEOMETRY.json OUT.png; SIGTERM exits through
+    save's cleanup."""
+    signal.signal(signal.SIGTERM, lambda number, frame: sys.exit(128 + number))
     if len(sys.argv) != 3:
         sys.exit("usage: %s GEOMETRY.json OUT.png" % os.path.basename(sys.argv[0]))
     main(sys.argv[1], sys.argv[2])

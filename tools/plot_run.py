@@ -4,6 +4,7 @@ DIR/q_fidelity.png, DIR/forces.png, DIR/com.png, DIR/joints.png."""
 import csv
 import json
 import os
+import signal
 import sys
 
 import matplotlib
@@ -25,11 +26,19 @@ def columns(table, prefix):
 
 
 def save(fig, path):
-    # write to a temporary name, then rename: never a half-written figure
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=110)
-    plt.close(fig)
-    os.replace(tmp, path)
+    # write to a temporary name of this process's own, then rename: never a half-written
+    # figure; the temporary removed on any error, or on SIGTERM (hbal stopped by a signal)
+    folder, name = os.path.split(path)
+    tmp = os.path.join(folder, ".%s.tmp.%d" % (name, os.getpid()))
+    try:
+        fig.savefig(tmp, dpi=110, format="png")
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.remove(tmp)
+        raise
+    finally:
+        plt.close(fig)
 
 
 def shade_pushes(ax, t, table):
@@ -164,6 +173,7 @@ def main(out):
 
 
 if __name__ == "__main__":
+    signal.signal(signal.SIGTERM, lambda number, frame: sys.exit(128 + number))
     if len(sys.argv) != 2:
         sys.exit("usage: plot_run.py RUN_DIR")
     main(sys.argv[1])

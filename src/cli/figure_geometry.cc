@@ -1,13 +1,15 @@
 #include "cli/figure_geometry.h"
 
+#include <cerrno>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
+#include <cstring>
 #include <string>
 #include <vector>
 
+#include "cli/tools_dir.h"
 #include "model/error.h"
-#include "scenario/report.h"
+#include "model/output_file.h"
+#include "render/subprocess.h"
 
 namespace hbal {
 namespace {
@@ -53,18 +55,23 @@ void AddModeLines(const mjModel* m, const mjData* d, const Eigen::VectorXd& mode
 
 void DrawFigure(const std::string& script, const nlohmann::json& figure, const std::string& png,
                 const std::string& log) {
-  const std::string json_path = png + ".json.tmp";
-  WriteFileAtomically(json_path, figure.dump());
-  // debian's python3 has python3-matplotlib; a python earlier on PATH (pyenv) may not
-  const char* python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  std::string command = std::string(python) + " '" + HBAL_TOOLS_DIR + "/" + script + "' '" +
-                        json_path + "' '" + png + "'";
-  if (!log.empty()) command += " >> '" + log + "' 2>&1";
-  const int status = std::system(command.c_str());
-  std::remove(json_path.c_str());
-  if (status != 0) {
-    throw Error(png + ": the figure could not be drawn (tools/" + script + ")" +
-                (log.empty() ? "" : ", see " + log));
+  const std::vector<std::string> argv = PythonCommand(script, {"", png});
+  // the geometry in a registered temporary beside the png, removed whatever happens
+  AtomicFile json(png + ".json");
+  const std::string text = figure.dump();
+  if (std::fwrite(text.data(), 1, text.size(), json.stream()) != text.size() ||
+      std::fflush(json.stream()) != 0) {
+    throw Error(png + ": cannot write the figure's geometry (" + std::strerror(errno) + ")");
+  }
+  std::vector<std::string> command = argv;
+  command[2] = json.temporary();
+  SubprocessOptions options;
+  options.stdout_file = log;
+  options.stderr_file = log;
+  const ExitStatus status = Subprocess(command, options).Wait();
+  if (!status.ok()) {
+    throw Error(png + ": the figure could not be drawn (tools/" + script + " " +
+                status.Describe() + ")");
   }
 }
 

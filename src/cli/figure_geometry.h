@@ -25,9 +25,10 @@ nlohmann::json SkeletonSegments(const mjModel* m, const mjData* d);
 void AddModeLines(const mjModel* m, const mjData* d, const Eigen::VectorXd& mode,
                   nlohmann::json* panel);
 
-// writes `figure` to a temporary json and runs tools/SCRIPT GEOMETRY.json PNG with debian's
-// python3, which writes png atomically; the script's output goes to `log` (appended) or, when
-// empty, to stderr. throws Error naming png and the script when it fails
+// writes `figure` to a temporary json beside png and runs tools/SCRIPT GEOMETRY.json PNG
+// (ToolsDir, PythonCommand: an argument vector, no shell), which writes png atomically; the
+// script's output goes to `log` (appended) or, when empty, to stderr. throws Error naming png,
+// the script and how it exited when it fails
 void DrawFigure(const std::string& script, const nlohmann::json& figure, const std::string& png,
                 const std::string& log = "");
 

@@ -9,7 +9,9 @@
 #include "cli/limit_command.h"
 #include "cli/modes_command.h"
 #include "cli/run_command.h"
+#include "cli/signals.h"
 #include "cli/sweep_command.h"
+#include "cli/tools_dir.h"
 #include "model/error.h"
 
 int main(int argc, char** argv) {
@@ -23,6 +25,8 @@ int main(int argc, char** argv) {
   hbal::AddCheckCommand(app, &exit_code);
   hbal::AddSweepCommand(app, &exit_code);
   hbal::AddLimitCommand(app, &exit_code);
+  hbal::AddToolsDirOption(app);  // run, check and modes draw with tools/*.py
+  hbal::InstallSignalHandlers();  // SIGINT, SIGTERM: children stopped, temporaries removed
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -3,16 +3,19 @@
 #include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "cli/models_figure.h"
+#include "cli/output_folder.h"
+#include "cli/tools_dir.h"
 #include "model/error.h"
+#include "model/output_file.h"
 #include "model/robot.h"
 #include "render/scenario_recorder.h"
+#include "render/subprocess.h"
 #include "scenario/scenario.h"
 
 namespace hbal {
@@ -45,27 +48,59 @@ class Progress {
   double next_line_ = 1.0;
 };
 
-// debian's python3 has python3-matplotlib; a python earlier on PATH (pyenv) may not
-void Plot(const std::string& out) {
-  const char* python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string command = std::string(python) + " '" + HBAL_TOOLS_DIR + "/plot_run.py' '" +
-                              out + "' > '" + out + "/plot.log' 2>&1";
-  if (std::system(command.c_str()) != 0) {
-    std::fprintf(stderr, "hbal: warning: plots failed, see %s/plot.log\n", out.c_str());
+// the figures tools/plot_run.py draws
+const char* const kPlotFiles[] = {"q.png", "q_fidelity.png", "forces.png", "com.png",
+                                  "joints.png"};
+
+bool DrawsModels(const RunRequest& request, const Scenario& scenario) {
+  return (request.plots || request.render) && scenario.controllers.size() > 1;
+}
+
+// every file of the run that has a fixed name, for the manifest before any is written; the
+// recorder names its own (snapshots, filmstrip, video) as it writes them
+std::vector<std::string> FixedFiles(const RunRequest& request, const Scenario& scenario,
+                                    const OutputFolder& folder) {
+  std::vector<std::string> files = {folder.File("summary.json"), folder.File("trajectory.csv")};
+  if (request.plots) {
+    for (const char* plot : kPlotFiles) files.push_back(folder.File(plot));
+  }
+  if (DrawsModels(request, scenario)) files.push_back(folder.File("models.png"));
+  if (request.plots || DrawsModels(request, scenario)) files.push_back(folder.File("plot.log"));
+  if (request.render) files.push_back(folder.File("snapshots/"));
+  return files;
+}
+
+// tools/plot_run.py OUT, its output appended to log; a warning on failure
+void Plot(const std::string& out, const std::string& log) {
+  std::string reason;
+  try {
+    SubprocessOptions options;
+    options.stdout_file = log;
+    options.stderr_file = log;
+    const ExitStatus status = Subprocess(PythonCommand("plot_run.py", {out}), options).Wait();
+    if (!status.ok()) reason = "tools/plot_run.py " + status.Describe();
+  } catch (const Error& e) {
+    reason = e.what();
+  }
+  if (!reason.empty()) {
+    std::fprintf(stderr, "hbal: warning: plots failed (%s), see %s/plot.log\n", reason.c_str(),
+                 out.c_str());
   }
 }
 
 // models.png for a run of several controllers, titled "P1: NAME" ...; a warning on failure
-void PlotModels(const Scenario& scenario, const RunResult& result, const std::string& out) {
+void PlotModels(const Scenario& scenario, const RunResult& result, const std::string& out,
+                const std::string& log) {
   std::vector<std::string> titles;
   for (size_t i = 0; i < result.models.size() && i < scenario.controllers.size(); ++i) {
     titles.push_back("P" + std::to_string(i + 1) + ": " + scenario.controllers[i].name);
   }
   try {
     RenderModelsFigure(Robot::Load(scenario.robot), result.models, titles, out + "/models.png",
-                       out + "/plot.log");
+                       log);
   } catch (const Error& e) {
-    std::fprintf(stderr, "hbal: warning: models.png failed: %s\n", e.what());
+    std::fprintf(stderr, "hbal: warning: models.png failed: %s, see %s/plot.log\n", e.what(),
+                 out.c_str());
   }
 }
 
@@ -75,13 +110,12 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   Scenario scenario = LoadScenario(request.scenario, request.overrides);
   RunOutcome outcome;
   outcome.name = scenario.name;
-  outcome.out = request.out.empty()
-                    ? request.out_root + "/" + scenario.name + request.out_suffix
-                    : request.out;
-  std::error_code error;
-  const bool existed = std::filesystem::exists(outcome.out);
-  std::filesystem::create_directories(outcome.out, error);
-  if (error) throw Error(outcome.out + ": cannot create folder: " + error.message());
+  // locked for this run's life; the previous run's files removed
+  OutputFolder folder(request.out.empty()
+                          ? request.out_root + "/" + scenario.name + request.out_suffix
+                          : request.out);
+  outcome.out = folder.path();
+  folder.List(FixedFiles(request, scenario, folder));
 
   RunCallbacks callbacks;
   Progress progress(scenario.name);
@@ -93,8 +127,10 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   std::unique_ptr<ScenarioRecorder> recorder;
   if (request.render) {
     render_robot = std::make_unique<Robot>(Robot::Load(scenario.robot));
-    recorder = std::make_unique<ScenarioRecorder>(render_robot->model(), scenario.render,
-                                                  outcome.out, render_robot->model()->opt.timestep);
+    recorder = std::make_unique<ScenarioRecorder>(
+        render_robot->model(), scenario.render, outcome.out,
+        render_robot->model()->opt.timestep,
+        [&folder](const std::string& path) { folder.List({path}); });
     callbacks.on_step = [&](double time, const mjModel* m, const mjData* d,
                             const std::vector<PushArrow>& pushes) {
       recorder->OnStep(time, m, d, pushes);
@@ -105,7 +141,9 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   } catch (const Error&) {
     // a scenario that could not start leaves nothing behind
     recorder.reset();
-    if (!existed) std::filesystem::remove_all(outcome.out, error);
+    std::error_code error;
+    if (folder.created()) std::filesystem::remove_all(outcome.out, error);
+    if (!folder.created()) folder.Finish();
     throw;
   }
   if (request.progress) progress.Finish();
@@ -114,11 +152,15 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   outcome.passed = AllPassed(outcome.expectations);
   WriteTrajectoryCsv(outcome.result.trajectory, outcome.out + "/trajectory.csv");
   WriteSummary(scenario, outcome.result, outcome.expectations, outcome.out + "/summary.json");
-  if (request.plots) Plot(outcome.out);
-  // a picture: with the plots, or with hbal check --render
-  if ((request.plots || request.render) && outcome.result.models.size() > 1) {
-    PlotModels(scenario, outcome.result, outcome.out);
+  // a picture: with the plots, or with hbal check --render; the scripts' output in plot.log
+  const bool models = DrawsModels(request, scenario) && outcome.result.models.size() > 1;
+  if (request.plots || models) {
+    AtomicFile log(folder.File("plot.log"));
+    if (request.plots) Plot(outcome.out, log.temporary());
+    if (models) PlotModels(scenario, outcome.result, outcome.out, log.temporary());
+    log.Commit();
   }
+  folder.Finish();
   return outcome;
 }
 

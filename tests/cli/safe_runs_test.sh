@@ -1,0 +1,131 @@
+#!/usr/bin/env bash
+# runs that are safe (issue 16, items 3 and 4): an output path a shell would mangle, one run per
+# folder (a lock), no stale files from the previous run (the manifest), and SIGINT / SIGTERM
+# leaving no temporary behind, here or in /tmp.
+set -u
+hbal=$1
+repo=$2
+scenario=$repo/scenarios/push_shoulder_k5.yaml
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/hbal_safe_runs.XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() {  # check DESCRIPTION CONDITION...
+  local what=$1
+  shift
+  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; fail=1; fi
+}
+# the exit status a run into FOLDER should have: 0 iff its summary says passed
+expected() {
+  python3 -c 'import json, sys; sys.exit(0 if json.load(open(sys.argv[1]))["passed"] else 1)' \
+    "$1/summary.json" 2>/dev/null
+  echo $?
+}
+# temporaries of hbal and its children: .NAME.tmp.PID[.N] (and the old NAME.tmp*)
+temporaries() { find "$1" -name '*.tmp*'; }
+# what /tmp holds that a run could have left there (ffmpeg's old log, a temporary)
+tmp_litter() { ls -A /tmp | grep -E 'ffmpeg|\.tmp\.' | sort; }
+small=(--set render.width=160 --set render.height=120)
+
+# 1. injection: a quote, a space, $(...), a semicolon and a non-ascii letter in --out; the
+# plots and the video are made from it as it is, and nothing is run
+mkdir "$tmp/cwd"
+out="$tmp/Bob's runs; \$(touch PWNED) \$(touch x) é"
+(cd "$tmp/cwd" && "$hbal" run "$scenario" --set duration=0.3 --set render.snapshot_every=0.1 \
+  "${small[@]}" --out "$out") > "$tmp/inject.log" 2>&1
+code=$?
+check "injection: exit status $code is the scenario's" test "$code" -eq "$(expected "$out")"
+for f in summary.json trajectory.csv q.png forces.png com.png joints.png filmstrip.png \
+  video.mp4 snapshots/t_00.00.png; do
+  check "injection: writes $f" test -s "$out/$f"
+done
+check "injection: no warning (the plots ran)" test -z "$(grep -i warning "$tmp/inject.log")"
+check "injection: video.mp4 is an mp4 (ftyp box)" \
+  python3 -c "import sys; sys.exit(open(sys.argv[1], 'rb').read(8)[4:] != b'ftyp')" "$out/video.mp4"
+frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames \
+  -of csv=p=0 "$out/video.mp4")
+check "injection: video.mp4 decodes, 9 frames at 30 fps for 0.3 s ($frames)" test "$frames" = 9
+check "injection: nothing named PWNED or x was made" \
+  test -z "$(find "$tmp" "$PWD" -maxdepth 2 \( -name PWNED -o -name x \) 2>/dev/null)"
+check "injection: no temporary left" test -z "$(temporaries "$tmp")"
+
+# 2. lock: a second run into a folder in use exits 1 at once with one line; the first is fine
+lock=$tmp/lock
+"$hbal" run "$scenario" --set duration=0.6 --no-plots --out "$lock" > "$tmp/first.log" 2>&1 &
+first=$!
+# its manifest is written just after it takes the lock
+for _ in $(seq 600); do [ -e "$lock/manifest.json" ] && break; sleep 0.05; done
+err=$("$hbal" run "$scenario" --set duration=0.3 --no-render --no-plots --out "$lock" 2>&1 \
+  >/dev/null)
+code=$?
+check "lock: the second run exits 1 ($code)" test $code -eq 1
+check "lock: with one line naming the folder ($err)" \
+  test "$err" = "hbal: error: $lock: another run is using this folder"
+check "lock: the first run was still running when the second had exited" kill -0 $first
+wait $first
+code=$?
+check "lock: the first run completes with its scenario's status ($code)" \
+  test "$code" -eq "$(expected "$lock")"
+check "lock: the first run's video is whole" test -s "$lock/video.mp4"
+check "lock: the first run's summary covers its 0.6 s" python3 -c "
+import json, sys; sys.exit(json.load(open('$lock/summary.json'))['duration'] != 0.6)"
+
+# 3. stale files: a rerun removes what the previous run wrote, and only that
+stale=$tmp/stale
+"$hbal" run "$scenario" --set duration=0.8 --set render.snapshot_every=0.1 "${small[@]}" \
+  --out "$stale" > "$tmp/stale1.log" 2>&1
+check "stale: the 0.8 s run made 8 snapshots and the plots" \
+  test "$(ls "$stale/snapshots" | wc -l)" -eq 8 -a -s "$stale/q.png"
+echo "mine" > "$stale/notes.txt"
+echo "mine" > "$stale/snapshots/mine.txt"
+"$hbal" run "$scenario" --set duration=0.3 --set render.snapshot_every=0.1 "${small[@]}" \
+  --no-plots --out "$stale" > "$tmp/stale2.log" 2>&1
+check "stale: the 0.3 s rerun has no snapshot after 0.3 s ($(ls "$stale/snapshots" | xargs))" \
+  test "$(ls "$stale/snapshots" | xargs)" = "mine.txt t_00.00.png t_00.10.png t_00.20.png"
+check "stale: a --no-plots rerun removes the old plots" test ! -e "$stale/q.png"
+check "stale: the manifest lists what the rerun wrote" python3 -c "
+import json, sys
+files = json.load(open('$stale/manifest.json'))['files']
+want = {'summary.json', 'trajectory.csv', 'video.mp4', 'filmstrip.png', 'snapshots/',
+        'snapshots/t_00.00.png', 'snapshots/t_00.10.png', 'snapshots/t_00.20.png'}
+sys.exit(set(files) != want)"
+"$hbal" run "$scenario" --set duration=0.3 --no-render --no-plots --out "$stale" \
+  > "$tmp/stale3.log" 2>&1
+check "stale: a --no-render rerun removes the old video, filmstrip and snapshots" \
+  test ! -e "$stale/video.mp4" -a ! -e "$stale/filmstrip.png" -a \
+  -z "$(ls "$stale/snapshots" | grep png)"
+check "stale: the user's files survive" \
+  test "$(cat "$stale/notes.txt" "$stale/snapshots/mine.txt" | xargs)" = "mine mine"
+check "stale: no temporary left" test -z "$(temporaries "$stale")"
+
+# 4. signals: SIGINT and SIGTERM at 1 s into a rendered run: 130 and 143, no temporary left in
+# the folder or in /tmp, no child left running, and the folder takes the next run
+sig=$tmp/signal
+litter_before=$(tmp_litter)
+for signal in INT:130 TERM:143; do
+  name=${signal%:*}
+  want=${signal#*:}
+  "$hbal" run "$scenario" --out "$sig" > "$tmp/sig_$name.log" 2>&1 &
+  pid=$!
+  sleep 1
+  # and until it renders: a snapshot written and ffmpeg's temporary video open, so the
+  # handler has a child to stop and a temporary to remove
+  for _ in $(seq 600); do
+    ls -A "$sig" 2>/dev/null | grep -q "^\.video\.mp4\.tmp\.$pid\." &&
+      ls "$sig/snapshots" 2>/dev/null | grep -q png && break
+    sleep 0.05
+  done
+  kill -$name $pid
+  wait $pid
+  code=$?
+  check "SIG$name: exit $want ($code)" test $code -eq "$want"
+  check "SIG$name: no temporary left in the folder ($(temporaries "$sig" | xargs))" \
+    test -z "$(temporaries "$sig")"
+  check "SIG$name: no ffmpeg or python left running" test -z "$(pgrep -f -- "$sig")"
+done
+check "signals: nothing left in /tmp" test "$(tmp_litter)" = "$litter_before"
+"$hbal" run "$scenario" --set duration=0.3 --no-render --no-plots --out "$sig" \
+  > "$tmp/sig_next.log" 2>&1
+code=$?
+check "signals: the next run into the folder runs ($code)" test "$code" -eq "$(expected "$sig")"
+check "signals: and removes the interrupted run's snapshots" test ! -e "$sig/snapshots"
+exit $fail
