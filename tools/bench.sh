@@ -35,3 +35,23 @@ for b in data["benchmarks"]:
         print(f"| {b['run_name']} | {b['real_time']:.3g} | {b['cpu_time']:.3g} | "
               f"{b['time_unit']} | {counters} |")
 PY
+
+# memory bounded in duration (issue 16): the peak resident memory of a 600 s --no-render run
+# within 1.5 times that of a 6 s one (the trajectory streams to disk, timings are histograms)
+memory_dir=$(mktemp -d build/bench_memory.XXXXXX)
+trap 'rm -rf "$memory_dir"' EXIT
+peak_kb() {
+  /usr/bin/time -f "%M" -o "$memory_dir/rss" taskset -c 0 build/hbal run scenarios/stand_k2.yaml \
+    --no-render --no-plots --set duration="$1" --out "$memory_dir/run_$1" > /dev/null 2>&1
+  cat "$memory_dir/rss"
+}
+short=$(peak_kb 6)
+long=$(peak_kb 600)
+python3 - "$short" "$long" <<'PY'
+import sys
+short, long = int(sys.argv[1]), int(sys.argv[2])
+ratio = long / short
+print(f"\npeak resident memory, stand_k2 --no-render: 6 s {short / 1024:.1f} MiB, "
+      f"600 s {long / 1024:.1f} MiB, ratio {ratio:.3f} (limit 1.5)")
+sys.exit(0 if ratio <= 1.5 else 1)
+PY

@@ -6,8 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "cli/run_command.h"
 #include "cli/sweep_command.h"
 #include "model/error.h"
+#include "scenario/report.h"
 
 namespace hbal {
 namespace {
@@ -30,10 +32,10 @@ std::string Format(double value) {
 // one run at value, its row printed; true when it survived
 bool RunAt(const LimitRequest& request, double value) {
   const std::string text = Format(value);
-  const RunResult r = RunWithValue(request.scenario, request.overrides, request.assignment, text,
-                                   request.out_root, "_limit")
-                          .result;
-  const bool survived = Survived(r);
+  const RunOutcome outcome = RunWithValue(request.scenario, request.overrides,
+                                          request.assignment, text, request.out_root, "_limit");
+  const RunResult& r = outcome.result;
+  const bool survived = Recovered(outcome.expect, r);
   const std::string fall = TimeOrDash(r.fell ? r.fall_time : -1);
   const std::string outside = TimeOrDash(r.capture_outside_time);
   std::printf("%-16s %-9s %8s %8s %8.4f\n", text.c_str(), survived ? "survives" : "fails",
@@ -67,10 +69,6 @@ void RunLimit(const LimitRequest& request) {
 
 }  // namespace
 
-bool Survived(const RunResult& result) {
-  return !result.fell && result.capture_outside_time < 0;
-}
-
 void AddLimitCommand(CLI::App& app, int* exit_code) {
   auto request = std::make_shared<LimitRequest>();
   CLI::App* limit = app.add_subcommand(
@@ -85,9 +83,11 @@ void AddLimitCommand(CLI::App& app, int* exit_code) {
   limit->add_option("--tolerance", request->tolerance, "stop when HIGH - LOW is this (default 1)");
   limit->add_option("--set", request->overrides, "KEY=VALUE set in every run first, as for run")
       ->allow_extra_args(false);
-  limit->add_option("--out-root", request->out_root,
-                    "run i goes to OUT_ROOT/NAME_limit/VALUE (default renders)");
-  limit->callback([request, exit_code] {
+  CLI::Option* root =
+      limit->add_option("--out-root", request->out_root,
+                     "run i goes to OUT_ROOT/NAME_limit/VALUE (default renders)");
+  limit->callback([request, exit_code, root] {
+    RequireNonEmpty("limit", *root, request->out_root);
     RunLimit(*request);
     *exit_code = 0;
   });

@@ -5,14 +5,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "scenario/simulation.h"
-
 namespace hbal {
 
-// survived: never fell, and the com's capture point never left the support polygon (which
-// tells a run on its way down before its duration ends)
-bool Survived(const RunResult& result);
-
+// survived is expect.recovered's predicate (scenario/report.h: Recovered) with the scenario's
+// recovery limits: never fell, and still, flat and with the capture point inside at the end
 // the exit code goes to *exit_code: 0 once the limit is bracketed to the tolerance
 void AddLimitCommand(CLI::App& app, int* exit_code);
 

@@ -110,6 +110,7 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   Scenario scenario = LoadScenario(request.scenario, request.overrides);
   RunOutcome outcome;
   outcome.name = scenario.name;
+  outcome.expect = scenario.expect;
   // locked for this run's life; the previous run's files removed
   OutputFolder folder(request.out.empty()
                           ? request.out_root + "/" + scenario.name + request.out_suffix
@@ -118,6 +119,11 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   folder.List(FixedFiles(request, scenario, folder));
 
   RunCallbacks callbacks;
+  // trajectory.csv streams to its temporary as the run goes: memory bounded in duration
+  auto trajectory = std::make_unique<TrajectoryCsvWriter>(folder.File("trajectory.csv"));
+  callbacks.keep_trajectory = false;
+  callbacks.on_columns = [&](const std::vector<std::string>& c) { trajectory->Header(c); };
+  callbacks.on_row = [&](const std::vector<double>& row) { trajectory->Row(row); };
   Progress progress(scenario.name);
   if (request.progress) {
     callbacks.on_progress = [&](double time, double duration) { progress.Update(time, duration); };
@@ -141,6 +147,7 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   } catch (const Error&) {
     // a scenario that could not start leaves nothing behind
     recorder.reset();
+    trajectory.reset();
     std::error_code error;
     if (folder.created()) std::filesystem::remove_all(outcome.out, error);
     if (!folder.created()) folder.Finish();
@@ -150,7 +157,7 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   if (recorder) outcome.recorded = recorder->Finish();
   outcome.expectations = EvaluateExpectations(scenario, outcome.result);
   outcome.passed = AllPassed(outcome.expectations);
-  WriteTrajectoryCsv(outcome.result.trajectory, outcome.out + "/trajectory.csv");
+  trajectory->Commit();
   WriteSummary(scenario, outcome.result, outcome.expectations, outcome.out + "/summary.json");
   // a picture: with the plots, or with hbal check --render; the scripts' output in plot.log
   const bool models = DrawsModels(request, scenario) && outcome.result.models.size() > 1;

@@ -28,6 +28,7 @@ struct RunOutcome {
   bool passed = false;
   RunResult result;
   std::vector<ExpectationResult> expectations;
+  Expectations expect;  // the scenario's, after its overrides
   RecorderOutput recorded;
 };
 

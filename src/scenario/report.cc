@@ -288,21 +288,28 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   WriteFileAtomically(path, json.dump(2) + "\n");
 }
 
+TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path) : file_(path) {}
+
+void TrajectoryCsvWriter::Header(const std::vector<std::string>& columns) {
+  for (size_t i = 0; i < columns.size(); ++i) {
+    std::fputs(i ? "," : "", file_.stream());
+    std::fputs(columns[i].c_str(), file_.stream());
+  }
+  std::fputc('\n', file_.stream());
+}
+
+void TrajectoryCsvWriter::Row(const std::vector<double>& row) {
+  for (size_t i = 0; i < row.size(); ++i) {
+    std::fprintf(file_.stream(), i ? ",%.9g" : "%.9g", row[i]);
+  }
+  std::fputc('\n', file_.stream());
+}
+
 void WriteTrajectoryCsv(const Trajectory& trajectory, const std::string& path) {
-  std::ostringstream out;
-  for (size_t i = 0; i < trajectory.columns.size(); ++i) {
-    out << (i ? "," : "") << trajectory.columns[i];
-  }
-  out << "\n";
-  char number[32];
-  for (const std::vector<double>& row : trajectory.rows) {
-    for (size_t i = 0; i < row.size(); ++i) {
-      std::snprintf(number, sizeof(number), "%.9g", row[i]);
-      out << (i ? "," : "") << number;
-    }
-    out << "\n";
-  }
-  WriteFileAtomically(path, out.str());
+  TrajectoryCsvWriter writer(path);
+  writer.Header(trajectory.columns);
+  for (const std::vector<double>& row : trajectory.rows) writer.Row(row);
+  writer.Commit();
 }
 
 }  // namespace hbal

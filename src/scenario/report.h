@@ -38,6 +38,19 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
 // trajectory.csv with a header row; atomic
 void WriteTrajectoryCsv(const Trajectory& trajectory, const std::string& path);
 
+// trajectory.csv as the run makes it (RunCallbacks::on_columns, on_row), in bounded memory;
+// the file appears at Commit, and destroyed uncommitted it leaves nothing
+class TrajectoryCsvWriter {
+ public:
+  explicit TrajectoryCsvWriter(const std::string& path);  // throws Error naming path
+  void Header(const std::vector<std::string>& columns);
+  void Row(const std::vector<double>& row);
+  void Commit() { file_.Commit(); }  // throws Error naming path on a failed write
+
+ private:
+  AtomicFile file_;
+};
+
 }  // namespace hbal
 
 #endif  // HBAL_SCENARIO_REPORT_H_
