@@ -5,6 +5,7 @@
 
 #include <stdlib.h>
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -65,32 +66,90 @@ class ModelsFigureTest : public ::testing::Test {
 Robot* ModelsFigureTest::robot_ = nullptr;
 std::vector<ReducedModel>* ModelsFigureTest::models_ = nullptr;
 
+// the upright keyframe's left leg worked out by hand from the mjcf: the pelvis at
+// (−0.0067, 0, 0.841068) unrotated, the hip 0.09 m to the left, hip pitch −0.0964, thigh
+// 0.38801 m, knee 0.3, shank 0.39885 m, ankle pitch −0.2036 (the pitches sum to 0: the foot is
+// level); the sole box (class "sole") 0.05 m ahead of and 0.04 m below the ankle, half sizes
+// 0.11 x 0.05 x 0.025. a pitch p turns (0, 0, −l) into (−l sin p, 0, −l cos p)
+struct LeftLeg {
+  Eigen::Vector3d knee, ankle;
+  std::vector<Eigen::Vector3d> sole_corners;
+  LeftLeg() {
+    const Eigen::Vector3d hip(-0.0067, 0.09, 0.841068);
+    auto link = [](double pitch, double length) {
+      return Eigen::Vector3d(-length * std::sin(pitch), 0, -length * std::cos(pitch));
+    };
+    knee = hip + link(-0.0964, 0.38801);
+    ankle = knee + link(-0.0964 + 0.3, 0.39885);
+    const Eigen::Vector3d bottom = ankle + Eigen::Vector3d(0.05, 0, -0.04 - 0.025);
+    for (double x : {0.11, -0.11}) {
+      for (double y : {0.05, -0.05}) sole_corners.push_back(bottom + Eigen::Vector3d(x, y, 0));
+    }
+  }
+};
+
+// whether p is within tolerance of one of the points
+bool Near(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& p, double tolerance) {
+  for (const Eigen::Vector3d& q : points) {
+    if ((q - p).norm() <= tolerance) return true;
+  }
+  return false;
+}
+
+Eigen::Vector3d Vec(const nlohmann::json& point) {
+  return Eigen::Vector3d(point[0].get<double>(), point[1].get<double>(), point[2].get<double>());
+}
+
 TEST_F(ModelsFigureTest, GeometryMarksTheContactFeetAndTheCom) {
   const nlohmann::json figure = ModelsFigureGeometry(*robot_, *models_, titles_);
   ASSERT_EQ(figure["panels"].size(), 2u);
   const mjModel* m = robot_->model();
-  MjDataPtr d = robot_->MakeData();
+  const LeftLeg leg;
+  // the hand-made numbers carry the keyframe's 4-6 digits: 1e-9 m is rounding of sin, cos
+  const double tolerance = 1e-9;
   for (int i = 0; i < 2; ++i) {
     const nlohmann::json& panel = figure["panels"][i];
     EXPECT_EQ(panel["title"], titles_[i]);
-    const ReducedModel& model = (*models_)[i];
-    mju_copy(d->qpos, model.qpos0.data(), m->nq);
-    mj_kinematics(m, d.get());
-    mj_comPos(m, d.get());
-    const Eigen::Vector3d com = CenterOfMass(d.get());
-    // the same mujoco computation on the same pose: equal up to round-off
-    for (int r = 0; r < 3; ++r) EXPECT_NEAR(panel["com"][r].get<double>(), com[r], 1e-12);
+    // both models stand at upright
+    ASSERT_EQ((*models_)[i].qpos0, robot_->PoseQpos("upright"));
 
-    // both feet in both panels (the union of the contacts), each with its sole
+    // the com: the mass-weighted mean of the bodies' own coms, and on the mirror plane of the
+    // left-right symmetric keyframe
+    MjDataPtr d = robot_->MakeData();
+    mju_copy(d->qpos, (*models_)[i].qpos0.data(), m->nq);
+    mj_kinematics(m, d.get());
+    Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+    for (int b = 1; b < m->nbody; ++b) weighted += m->body_mass[b] * Eigen::Vector3d(d->xipos + 3 * b);
+    weighted /= robot_->TotalMass();
+    const Eigen::Vector3d com = Vec(panel["com"]);
+    EXPECT_LE((com - weighted).norm(), 1e-12);
+    EXPECT_NEAR(com.y(), 0.0, 1e-12);
+
+    // the skeleton has a segment from the knee to the ankle where the hand-made leg has them
+    bool shin = false;
+    for (const nlohmann::json& segment : panel["skeleton"]) {
+      shin = shin || ((Vec(segment[0]) - leg.knee).norm() <= tolerance &&
+                      (Vec(segment[1]) - leg.ankle).norm() <= tolerance);
+    }
+    EXPECT_TRUE(shin) << "no knee-to-ankle segment at " << leg.knee.transpose();
+    // the mode's red lines start at the hinges' anchors: one at the knee, two at the ankle
+    int at_knee = 0, at_ankle = 0;
+    for (const nlohmann::json& line : panel["red"]) {
+      if ((Vec(line[0]) - leg.knee).norm() <= tolerance) ++at_knee;
+      if ((Vec(line[0]) - leg.ankle).norm() <= tolerance) ++at_ankle;
+    }
+    EXPECT_EQ(at_knee, 1);
+    EXPECT_EQ(at_ankle, 2);
+
+    // both feet in both panels (the union of the contacts), the left one's sole where the
+    // hand-made leg puts it
     ASSERT_EQ(panel["feet"].size(), 2u);
     for (const nlohmann::json& foot : panel["feet"]) {
-      const Sole sole = FindSole(m, d.get(), robot_->BodyId(foot["body"].get<std::string>()));
       ASSERT_EQ(foot["corners"].size(), 4u);
+      if (foot["body"] != "left_foot") continue;
       for (int c = 0; c < kSoleCorners; ++c) {
-        // FindSole at the same kinematics: equal up to round-off
-        for (int r = 0; r < 3; ++r) {
-          EXPECT_NEAR(foot["corners"][c][r].get<double>(), sole.corners[c][r], 1e-12);
-        }
+        EXPECT_TRUE(Near(leg.sole_corners, Vec(foot["corners"][c]), tolerance))
+            << Vec(foot["corners"][c]).transpose();
       }
     }
     // the first mode: a red line per hinge and three about the base, three green for its
