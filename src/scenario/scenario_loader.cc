@@ -120,10 +120,13 @@ class MapReader {
 constexpr double kMinDuration = 0.01, kMaxDuration = 1e5;
 // the nodes a scenario may hold, aliases counted each time they are used
 constexpr long kMaxNodes = 1000000;
+// how deep lists and maps may nest: a scenario needs 5; an alias inside its own anchor
+// (`&a [*a]`) is a cycle that would recurse for ever
+constexpr int kMaxDepth = 64;
 
 // every map in the tree: its keys are names, none given twice (yaml-cpp would keep both and
 // read the first)
-void CheckKeys(const YAML::Node& node, const std::string& file, long* budget) {
+void CheckKeys(const YAML::Node& node, const std::string& file, long* budget, int depth = 0) {
   auto fail = [&](const YAML::Node& at, const std::string& message) {
     const int line = at.Mark().line + 1;
     throw Error(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
@@ -131,8 +134,12 @@ void CheckKeys(const YAML::Node& node, const std::string& file, long* budget) {
   if (--*budget < 0) {
     fail(node, "more than " + std::to_string(kMaxNodes) + " values (aliases repeated?)");
   }
+  if (depth > kMaxDepth) {
+    fail(node, "lists and maps nested deeper than " + std::to_string(kMaxDepth) +
+                   " (an alias inside its own anchor?)");
+  }
   if (node.IsSequence()) {
-    for (const YAML::Node& item : node) CheckKeys(item, file, budget);
+    for (const YAML::Node& item : node) CheckKeys(item, file, budget, depth + 1);
     return;
   }
   if (!node.IsMap()) return;
@@ -148,7 +155,7 @@ void CheckKeys(const YAML::Node& node, const std::string& file, long* budget) {
                                                      std::to_string(first->second) + ")"
                                                : ""));
     }
-    CheckKeys(entry.second, file, budget);
+    CheckKeys(entry.second, file, budget, depth + 1);
   }
 }
 

@@ -29,14 +29,24 @@ bool IsIndex(const std::string& part) {
   return true;
 }
 
+// a value needs a few nodes and levels; an alias used over and over, or inside its own anchor
+// (`&a [*a]`), would be copied for ever
+constexpr long kMaxValues = 10000;
+constexpr int kMaxDepth = 64;
+
 // a copy of n built node by node, so that it has no mark (no line in a file)
-YAML::Node Unmarked(const YAML::Node& n) {
+YAML::Node Unmarked(const YAML::Node& n, long* budget, int depth = 0) {
+  if (--*budget < 0 || depth > kMaxDepth) {
+    throw Error("the value holds more than " + std::to_string(kMaxValues) +
+                " values or nests deeper than " + std::to_string(kMaxDepth) +
+                " (an alias repeated or inside its own anchor?)");
+  }
   switch (n.Type()) {
     case YAML::NodeType::Scalar:
       return YAML::Node(n.Scalar());
     case YAML::NodeType::Sequence: {
       YAML::Node out(YAML::NodeType::Sequence);
-      for (const YAML::Node& item : n) out.push_back(Unmarked(item));
+      for (const YAML::Node& item : n) out.push_back(Unmarked(item, budget, depth + 1));
       return out;
     }
     case YAML::NodeType::Map: {
@@ -47,7 +57,7 @@ YAML::Node Unmarked(const YAML::Node& n) {
         if (out[entry.first.Scalar()]) {
           throw Error("key '" + entry.first.Scalar() + "' given twice");
         }
-        out[entry.first.Scalar()] = Unmarked(entry.second);
+        out[entry.first.Scalar()] = Unmarked(entry.second, budget, depth + 1);
       }
       return out;
     }
@@ -100,8 +110,9 @@ void ApplyOverride(YAML::Node root, const std::string& assignment) {
     return;
   }
   YAML::Node value;
+  long budget = kMaxValues;
   try {
-    value = Unmarked(YAML::Load(assignment.substr(equals + 1)));
+    value = Unmarked(YAML::Load(assignment.substr(equals + 1)), &budget);
   } catch (const YAML::Exception& e) {
     throw Error(where + ": the value is not yaml: " + e.msg);
   } catch (const Error& e) {

@@ -1,0 +1,4 @@
+name: a
+robot: r.xml
+duration: 1
+controllers: &a [*a]
