@@ -41,8 +41,23 @@ find_package(benchmark REQUIRED)
 # path of the repository, for tests that read mjcf/ and scenarios/
 set(HBAL_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
+# -DHBAL_FUZZ=ON (clang; tools/fuzz.sh): every hbal_* library instrumented for libFuzzer,
+# ASan and UBSan (UB aborts), and the targets of tests/fuzz
+option(HBAL_FUZZ "build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(HBAL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "HBAL_FUZZ needs clang: CC=clang-14 CXX=clang++-14")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src)
 
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(HBAL_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

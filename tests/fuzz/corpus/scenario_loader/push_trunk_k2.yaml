@@ -1,0 +1,23 @@
+# paper IV-C-1: 200 N from the back between t = 0.1 s and 0.2 s at the upper trunk (chest com);
+# LQR on the k = 2 model linearised at upright. paper: recovers, with a brief toe contact near
+# 0.2 s.
+# ours: falls at 1.23 s: the push is beyond what our robot survives with the paper's weights and
+# gains (README, "Pushes": at the trunk k = 5 survives 175 N, k = 2 150 N). the expectation
+# asserts what really happens.
+name: push_trunk_k2
+robot: ../mjcf/humanoid.xml
+duration: 3.0
+initial_pose: upright
+controllers:
+  - name: balance
+    nominal_pose: upright
+    contacts: [left_foot, right_foot]
+    order: 2
+pushes:
+  - {body: chest, force: [200, 0, 0], start: 0.1, end: 0.2}
+expect:
+  fall_time_min: 1.0      # s: the controller holds on for a second; unpushed and without
+                          # control the robot falls in about one
+  upright: false          # ours falls (paper: recovers, with a brief toe contact near 0.2 s)
+  capture_inside: false   # the com's capture point leaves the support polygon (README)
+render: {snapshot_every: 0.2, width: 640, height: 480, video: true}

@@ -1,0 +1,20 @@
+# paper IV-C-2: from upright, a controller built at the pose with the upper torso bent forward
+# by 0.5 rad (ik: feet fixed, com kept over the same point) moves the robot there; LQR on its
+# k = 2 model. paper: cannot reach it (fig. 8).
+name: torso_forward_k2
+robot: ../mjcf/humanoid.xml
+duration: 4.0
+initial_pose: upright
+controllers:
+  - name: torso_forward
+    nominal_pose: {from: upright, torso_pitch: 0.5}
+    contacts: [left_foot, right_foot]
+    order: 2
+# ours: reaches it (joint error 0.012 rad at 4 s): here the torso mode is mode 3 of the bent
+# pose's model, which k = 2 leaves out, yet eq. (31)'s pd terms carry the joints there.
+expect:
+  upright: true
+  capture_inside: true    # the com's capture point stays inside the support polygon
+  final_com_error_max: 0.01     # m
+  final_joint_error_max: 0.05   # rad: every hinge within 3° of the target pose
+render: {snapshot_every: 0.4, width: 640, height: 480, video: true}
