@@ -1,6 +1,9 @@
 #include "cli/derive_command.h"
 
+#include <cerrno>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <string>
 #include <vector>
@@ -9,8 +12,10 @@
 #include "cli/pose_options.h"
 #include "model/error.h"
 #include "model/robot.h"
+#include "model/utf8.h"
 #include "reduction/model_io.h"
 #include "reduction/reduced_model.h"
+#include "scenario/scenario.h"
 
 namespace hbal {
 namespace {
@@ -22,23 +27,41 @@ struct DeriveArgs {
   int order = 0;
   std::string method = "sampled";
   bool largest = false;
-  int samples = SamplingOptions().samples;
+  int samples = 0;
+  bool samples_given = false;  // else DefaultSamples(order)
   double magnitude = SamplingOptions().magnitude;
-  uint64_t seed = SamplingOptions().seed;
+  std::string seed = std::to_string(SamplingOptions().seed);  // checked by ParseSeed
   std::string output;
 };
 
+// a sampling seed: digits only, within uint64 (CLI11 would wrap -1 and clamp 1e30)
+uint64_t ParseSeed(const std::string& text) {
+  const bool digits = !text.empty() && text.size() <= 20 &&
+                      text.find_first_not_of("0123456789") == std::string::npos;
+  errno = 0;
+  const unsigned long long seed = digits ? std::strtoull(text.c_str(), nullptr, 10) : 0;
+  if (!digits || errno == ERANGE) {
+    throw Error("derive: --seed must be an integer >= 0 (at most 2^64 - 1), not '" + text + "'");
+  }
+  return seed;
+}
+
 void RunDerive(const DeriveArgs& args) {
+  if (args.output.empty()) throw Error("derive: -o is empty: name a file");
+  const uint64_t seed = ParseSeed(args.seed);
+  // MODEL.json holds the path: json is utf-8
+  if (!IsValidUtf8(args.mjcf)) throw Error(args.mjcf + ": the path is not valid UTF-8");
   Robot robot = Robot::Load(args.mjcf);
   DeriveOptions options;
   options.contacts = SplitNames(args.contacts);
   Eigen::VectorXd qpos0 = ResolvePoseOptions(robot, args.pose, options.contacts);
+  CheckPoseContacts(robot, qpos0, robot.BodyIds(options.contacts), args.pose);
   options.order = args.order;
   options.method = args.method == "analytic" ? TermsMethod::kAnalytic : TermsMethod::kSampled;
   options.selection = args.largest ? ModeSelection::kLargestSigma : ModeSelection::kSmallestSigma;
-  options.sampling.samples = args.samples;
+  options.sampling.samples = args.samples_given ? args.samples : DefaultSamples(args.order);
   options.sampling.magnitude = args.magnitude;
-  options.sampling.seed = args.seed;
+  options.sampling.seed = seed;
   ReducedModel model = DeriveReducedModel(robot, qpos0, options);
   SaveReducedModel(model, args.output);
   std::printf("wrote %s: k %d of rank %d, method %s, "
@@ -62,11 +85,16 @@ void AddDeriveCommand(CLI::App& app) {
   derive->add_option("--method", args->method, "how G and C are computed")
       ->check(CLI::IsMember({"sampled", "analytic"}));
   derive->add_flag("--largest", args->largest, "keep the k largest singular values instead");
-  derive->add_option("--samples", args->samples, "N sample poses for G and C (even, >= 2k)");
+  CLI::Option* samples =
+      derive->add_option("--samples", args->samples,
+                         "N sample poses for G and C (even, >= 2k; default max(20, 2k + 2))");
   derive->add_option("--magnitude", args->magnitude, "sample standard deviation (rad or m)");
-  derive->add_option("--seed", args->seed, "sampling seed");
+  derive->add_option("--seed", args->seed, "sampling seed (>= 0)");
   derive->add_option("-o,--output", args->output, "MODEL.json to write")->required();
-  derive->callback([args] { RunDerive(*args); });
+  derive->callback([args, samples] {
+    args->samples_given = samples->count() > 0;
+    RunDerive(*args);
+  });
 }
 
 }  // namespace hbal

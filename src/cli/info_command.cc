@@ -1,5 +1,6 @@
 #include "cli/info_command.h"
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -66,7 +67,17 @@ void PrintMargins(const InfoOptions& options, const Robot& robot, const Eigen::V
               bound.edge_distance, bound.lever, bound.inertia, bound.barrier);
 }
 
+std::string FormatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
+
 void RunInfo(const InfoOptions& options) {
+  if (!(options.push_duration > 0) || !std::isfinite(options.push_duration)) {
+    throw Error("info: --push-duration must be a positive number of seconds, not " +
+                FormatNumber(options.push_duration));
+  }
   if (options.contacts.empty()) {
     if (!options.push_body.empty()) throw Error("info: --push needs --contacts");
     if (options.pose.HasIkTarget()) {
@@ -89,6 +100,7 @@ void RunInfo(const InfoOptions& options) {
   std::vector<std::string> contacts = SplitNames(options.contacts);
   std::vector<int> bodies = robot.BodyIds(contacts);
   Eigen::VectorXd qpos = ResolvePoseOptions(robot, options.pose, contacts);
+  CheckPoseContacts(robot, qpos, bodies, options.pose);
   ConstrainedDynamics dyn = ComputeConstrainedDynamics(
       m, robot.data(), qpos, Eigen::VectorXd::Zero(m->nv), bodies, DynamicsTerms::kPhiOnly);
   std::printf("pose %s\n", PoseLabel(options.pose).c_str());

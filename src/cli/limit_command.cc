@@ -85,7 +85,7 @@ void AddLimitCommand(CLI::App& app, int* exit_code) {
       ->allow_extra_args(false);
   CLI::Option* root =
       limit->add_option("--out-root", request->out_root,
-                     "run i goes to OUT_ROOT/NAME_limit/VALUE (default renders)");
+                        "run i goes to OUT_ROOT/NAME_limit/VALUE (default renders)");
   limit->callback([request, exit_code, root] {
     RequireNonEmpty("limit", *root, request->out_root);
     RunLimit(*request);

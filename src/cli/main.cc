@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/cli_errors.h"
 #include "cli/derive_command.h"
 #include "cli/info_command.h"
 #include "cli/limit_command.h"
@@ -30,12 +31,13 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return hbal::ReportParseError(app, e, argc, argv);  // --help: 0; else one line, 1
   } catch (const hbal::Error& e) {
-    std::fprintf(stderr, "hbal: error: %s\n", e.what());
+    std::fprintf(stderr, "hbal: error: %s\n", hbal::OneLine(e.what()).c_str());
     return 1;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "hbal: internal error: %s\n", e.what());
+    // a bug, not bad input: every bad input is an hbal::Error
+    std::fprintf(stderr, "hbal: internal error: %s\n", hbal::OneLine(e.what()).c_str());
     return 2;
   }
   return exit_code;

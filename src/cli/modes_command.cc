@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/modes_figure.h"
+#include "model/error.h"
 #include "reduction/model_io.h"
 #include "reduction/reduced_model.h"
 
@@ -56,9 +57,14 @@ void AddModesCommand(CLI::App& app) {
   auto args = std::make_shared<ModesArgs>();
   CLI::App* modes = app.add_subcommand("modes", "print what each mode of MODEL.json does");
   modes->add_option("model", args->model, "MODEL.json written by hbal derive")->required();
-  modes->add_option("--render", args->render,
-                    "PNG of the modes like the paper's fig. 2 (the first eight)");
-  modes->callback([args] { RunModes(*args); });
+  CLI::Option* render = modes->add_option(
+      "--render", args->render, "PNG of the modes like the paper's fig. 2 (the first eight)");
+  modes->callback([args, render] {
+    if (render->count() > 0 && args->render.empty()) {
+      throw Error("modes: --render is empty: name a PNG file");
+    }
+    RunModes(*args);
+  });
 }
 
 }  // namespace hbal

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/error.h"
+#include "model/floor_contact.h"
 #include "model/pose_ik.h"
 
 namespace hbal {
@@ -49,9 +50,23 @@ Eigen::VectorXd ReadQposFile(const std::string& path, int nq) {
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open file");
   nlohmann::json value;
+  // the values read so far at depth 1: on an error, the index of the entry at fault
+  int entries = 0;
+  auto count = [&entries](int depth, nlohmann::json::parse_event_t event, nlohmann::json&) {
+    if (depth == 1 && (event == nlohmann::json::parse_event_t::value ||
+                       event == nlohmann::json::parse_event_t::array_end ||
+                       event == nlohmann::json::parse_event_t::object_end)) {
+      ++entries;
+    }
+    return true;
+  };
   try {
-    value = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+    value = nlohmann::json::parse(in, count);
+  } catch (const nlohmann::json::out_of_range& e) {
+    // a number past the range of a double: 1e999
+    throw Error(path + ": entry " + std::to_string(entries) + " is not a finite number (" +
+                e.what() + ")");
+  } catch (const nlohmann::json::exception& e) {
     throw Error(path + ": not valid json: " + e.what());
   }
   if (!value.is_array() || static_cast<int>(value.size()) != nq) {
@@ -66,6 +81,16 @@ Eigen::VectorXd ReadQposFile(const std::string& path, int nq) {
     qpos[i] = value[i].get<double>();
   }
   return qpos;
+}
+
+void CheckPoseContacts(const Robot& robot, const Eigen::VectorXd& qpos,
+                       const std::vector<int>& bodies, const PoseOptions& options) {
+  MjDataPtr scratch = robot.MakeData();
+  try {
+    CheckContactsOnFloor(robot.model(), scratch.get(), qpos, bodies);
+  } catch (const Error& e) {
+    throw Error("--contacts at pose " + PoseLabel(options) + ": " + e.what());
+  }
 }
 
 Eigen::VectorXd ResolvePoseOptions(const Robot& robot, const PoseOptions& options,

@@ -32,10 +32,15 @@ void AddPoseOptions(CLI::App* command, PoseOptions* options);
 Eigen::VectorXd ResolvePoseOptions(const Robot& robot, const PoseOptions& options,
                                    const std::vector<std::string>& contacts);
 
+// throws Error "--contacts chest at pose upright: contact body 'chest' is 1.181 m above the
+// floor ..." unless every contact body's sole touches the floor at qpos (model/floor_contact.h)
+void CheckPoseContacts(const Robot& robot, const Eigen::VectorXd& qpos,
+                       const std::vector<int>& bodies, const PoseOptions& options);
+
 // what the options name, for printing: "upright", "pose.json", "upright com_shift 0,0.11,0"
 std::string PoseLabel(const PoseOptions& options);
 
-// a json array of nq finite numbers
+// a json array of nq finite numbers; throws Error naming the file and the entry at fault
 Eigen::VectorXd ReadQposFile(const std::string& path, int nq);
 
 }  // namespace hbal

@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include "cli/run_command.h"
 #include "cli/scenario_runner.h"
 #include "model/error.h"
 #include "scenario/report.h"
@@ -83,9 +84,11 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
   sweep->add_option("--set", request->overrides, "KEY=VALUE set in every run first, as for run")
       ->allow_extra_args(false)
       ->expected(1, 1 << 20);
-  sweep->add_option("--out-root", request->out_root,
-                    "run i goes to OUT_ROOT/NAME_sweep/VALUE (default renders)");
-  sweep->callback([sweep, request, exit_code] {
+  CLI::Option* root =
+      sweep->add_option("--out-root", request->out_root,
+                        "run i goes to OUT_ROOT/NAME_sweep/VALUE (default renders)");
+  sweep->callback([sweep, request, exit_code, root] {
+    RequireNonEmpty("sweep", *root, request->out_root);
     request->values = sweep->remaining();
     if (request->values.empty()) throw Error("sweep: no values to set");
     for (const std::string& value : request->values) {

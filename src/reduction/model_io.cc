@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
+#include <limits>
 
 #include <nlohmann/json.hpp>
 
@@ -59,7 +60,14 @@ class Reader {
   }
   int Int(const std::string& key) const {
     const json& value = At(key);
-    if (!value.is_number_integer()) throw Error(path_ + ": '" + key + "' must be an integer");
+    // get<int> would wrap 4294967298 to 2
+    const bool in_range =
+        value.is_number_unsigned()
+            ? value.get<uint64_t>() <= static_cast<uint64_t>(std::numeric_limits<int>::max())
+            : value.is_number_integer() &&
+                  value.get<int64_t>() >= std::numeric_limits<int>::min() &&
+                  value.get<int64_t>() <= std::numeric_limits<int>::max();
+    if (!in_range) throw Error(path_ + ": '" + key + "' must be an integer in the range of an int");
     return value.get<int>();
   }
   double Double(const std::string& key) const { return Number(At(key), key); }
@@ -142,9 +150,19 @@ ReducedModel LoadReducedModel(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open file");
   json root;
+  std::string last_key;  // the key being read when the parse fails
+  auto track = [&last_key](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::key && parsed.is_string()) {
+      last_key = parsed.get<std::string>();
+    }
+    return true;
+  };
   try {
-    root = json::parse(in);
-  } catch (const json::parse_error& e) {
+    root = json::parse(in, track);
+  } catch (const json::out_of_range& e) {
+    // a number past the range of a double: 1e999
+    throw Error(path + ": '" + last_key + "' holds a number out of range (" + e.what() + ")");
+  } catch (const json::exception& e) {
     throw Error(path + ": not valid json: " + e.what());
   }
   if (!root.is_object()) throw Error(path + ": not a json object");

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "model/error.h"
+#include "model/utf8.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_overrides.h"
 
@@ -142,11 +143,14 @@ void CheckKeys(const YAML::Node& node, const std::string& file, long* budget, in
     for (const YAML::Node& item : node) CheckKeys(item, file, budget, depth + 1);
     return;
   }
+  // summary.json holds names and values: json is utf-8
+  if (node.IsScalar() && !IsValidUtf8(node.Scalar())) fail(node, "a value is not valid UTF-8");
   if (!node.IsMap()) return;
   std::map<std::string, int> lines;
   for (const auto& entry : node) {
     if (!entry.first.IsScalar()) fail(entry.first, "a key must be a name, not a list or a map");
     const std::string& key = entry.first.Scalar();
+    if (!IsValidUtf8(key)) fail(entry.first, "a key is not valid UTF-8");
     const int line = entry.first.Mark().line + 1;
     const auto [first, fresh] = lines.emplace(key, line);
     if (!fresh) {
@@ -505,6 +509,9 @@ Scenario ReadScenario(const YAML::Node& root, const std::string& path) {
 }  // namespace
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  if (!IsValidUtf8(path)) {
+    throw Error(path + ": the path is not valid UTF-8 (summary.json holds it)");
+  }
   std::error_code error;  // a path over PATH_MAX, say
   if (!std::filesystem::is_regular_file(path, error)) {
     throw Error(path + ": cannot open file" + (error ? ": " + error.message() : ""));

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "model/error.h"
+#include "model/utf8.h"
 
 namespace hbal {
 namespace {
@@ -99,6 +100,8 @@ std::vector<std::string> ExpandWildcard(const YAML::Node& root, const std::vecto
 
 void ApplyOverride(YAML::Node root, const std::string& assignment) {
   const std::string where = "--set " + assignment;
+  // summary.json lists the overrides: json is utf-8
+  if (!IsValidUtf8(assignment)) throw Error(where + ": not valid UTF-8");
   const size_t equals = assignment.find('=');
   if (equals == std::string::npos || equals == 0) throw Error(where + ": expected KEY=VALUE");
   const std::vector<std::string> parts = Split(assignment.substr(0, equals));

@@ -17,7 +17,7 @@ namespace {
 // a valid scenario; each broken case replaces one line of it
 const char* kValid = R"(name: probe
 robot: ROBOT
-duration: 0.01
+duration: 0.3
 initial_pose: upright
 controllers:
   - name: balance
@@ -111,12 +111,18 @@ TEST_P(BrokenScenarioTest, OneClearErrorWithFileAndLine) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, BrokenScenarioTest,
     ::testing::Values(
-        BrokenCase{"missing_duration", "duration: 0.01\n", "", "missing key 'duration'", 1},
-        BrokenCase{"negative_duration", "duration: 0.01", "duration: -1",
-                   "'duration' must be positive", 3},
-        BrokenCase{"duration_not_number", "duration: 0.01", "duration: long",
+        BrokenCase{"missing_duration", "duration: 0.3\n", "", "missing key 'duration'", 1},
+        BrokenCase{"negative_duration", "duration: 0.3", "duration: -1",
+                   "'duration' must be at least 0.01 s (10 steps of 1 ms), not -1", 3},
+        // 0 steps would pass every expectation, judging nothing
+        BrokenCase{"too_short_duration", "duration: 0.3", "duration: 1e-4",
+                   "'duration' must be at least 0.01 s (10 steps of 1 ms), not 1e-4", 3},
+        // 1e12 s would run for ever
+        BrokenCase{"too_long_duration", "duration: 0.3", "duration: 1e12",
+                   "'duration' must be at most 1e5 s, not 1e12", 3},
+        BrokenCase{"duration_not_number", "duration: 0.3", "duration: long",
                    "'duration' must be a number", 3},
-        BrokenCase{"negative_solver_check", "duration: 0.01", "duration: 0.01\nsolver_check: -1",
+        BrokenCase{"negative_solver_check", "duration: 0.3", "duration: 0.3\nsolver_check: -1",
                    "'solver_check' must not be negative", 4},
         BrokenCase{"unknown_key", "initial_pose: upright", "initial_pose: upright\ngravity: 1",
                    "unknown key 'gravity'", 5},
@@ -139,7 +145,26 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCase{"odd_fps", "video: true}", "video: true, fps: 25}", "'fps' must be 30 or 60",
                    14},
         BrokenCase{"bad_yaml", "contacts: [left_foot, right_foot]", "contacts: [left_foot",
-                   "", 0},
+                   "end of sequence flow not found", 9},
+        // yaml-cpp keeps both and reads the first: an error at the second
+        BrokenCase{"duplicate_key", "initial_pose: upright", "initial_pose: upright\nname: other",
+                   "key 'name' given twice (first at line 1)", 5},
+        BrokenCase{"duplicate_key_in_flow_map", "start: 0.1, end: 0.2}",
+                   "start: 0.1, end: 0.2, start: 0.15}", "key 'start' given twice", 11},
+        BrokenCase{"list_as_key", "initial_pose: upright", "initial_pose: upright\n[a, b]: 1",
+                   "a key must be a name, not a list or a map", 5},
+        BrokenCase{"push_after_the_end", "start: 0.1, end: 0.2", "start: 0.5, end: 0.6",
+                   "the push starts at 0.5 s, when the run has ended (duration 0.3 s)", 11},
+        BrokenCase{"push_at_the_end", "start: 0.1, end: 0.2", "start: 0.3, end: 0.4",
+                   "the push starts at 0.3 s, when the run has ended (duration 0.3 s)", 11},
+        BrokenCase{"negative_seed", "    order: 2", "    order: 2\n    seed: -1",
+                   "'seed' must not be negative", 10},
+        BrokenCase{"odd_width_with_video", "width: 640", "width: 641",
+                   "'width' must be even for the video (video: true), not 641", 14},
+        BrokenCase{"odd_height_with_video", "height: 480", "height: 479",
+                   "'height' must be even for the video (video: true), not 479", 14},
+        BrokenCase{"not_utf8", "name: probe", "name: probe\xff",
+                   "a value is not valid UTF-8", 1},
         BrokenCase{"upright_not_bool", "upright: true", "upright: maybe",
                    "'upright' must be true or false", 13},
         BrokenCase{"unknown_push_body", "{body: chest,", "{body: torso,", "unknown body 'torso'",
@@ -148,6 +173,13 @@ INSTANTIATE_TEST_SUITE_P(
                    "unknown body 'right_toe'", 6, true},
         BrokenCase{"order_above_rank", "    order: 2", "    order: 27", "out of range 1..26", 6,
                    true},
+        // the chest's box is its sole: 0.98 m up at upright
+        BrokenCase{"contact_off_the_floor", "[left_foot, right_foot]", "[chest]",
+                   "controller 'balance': at the initial pose: contact body 'chest' is 0.980 m "
+                   "above the floor (its sole must touch it, within 5 mm)",
+                   6, true},
+        BrokenCase{"contact_without_sole", "[left_foot, right_foot]", "[left_shin, right_foot]",
+                   "contact body 'left_shin' has no box geom to define its sole", 6, true},
         BrokenCase{"unknown_pose", "    nominal_pose: upright", "    nominal_pose: crouch",
                    "unknown pose 'crouch'", 6, true},
         BrokenCase{"pose_spec_unknown_key", "    nominal_pose: upright",
@@ -209,7 +241,7 @@ TEST(ScenarioLoaderTest, OverridesAreSetInOrderBeforeReading) {
   EXPECT_EQ(s.controllers[0].nominal_pose.spec.com_shift, Eigen::Vector3d(0, 0.02, 0));
   EXPECT_EQ(s.overrides.size(), 5u);
   // the file itself is untouched
-  EXPECT_EQ(LoadScenario(path).duration, 0.01);
+  EXPECT_EQ(LoadScenario(path).duration, 0.3);
   EXPECT_TRUE(LoadScenario(path).overrides.empty());
 }
 
@@ -249,9 +281,43 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenOverride{"empty_step", "expect..upright=true", "an empty step"},
         BrokenOverride{"not_yaml", "duration=[1", "the value is not yaml"},
         BrokenOverride{"unknown_key", "controllers.0.gain=3", "unknown key 'gain'"},
-        BrokenOverride{"bad_value", "duration=-1", "'duration' must be positive"},
+        BrokenOverride{"bad_value", "duration=-1", "'duration' must be at least 0.01 s"},
+        BrokenOverride{"late_push", "duration=0.1",
+                       ":11: the push starts at 0.1 s, when the run has ended (duration 0.1 s)"},
+        BrokenOverride{"duplicate_key", "expect={upright: true, upright: false}",
+                       "key 'upright' given twice"},
+        BrokenOverride{"not_utf8", "name=probe\xff", "not valid UTF-8"},
         BrokenOverride{"nan_value", "duration=.nan", "must be finite"}),
     [](const ::testing::TestParamInfo<BrokenOverride>& info) { return info.param.name; });
+
+TEST(ScenarioLoaderTest, SamplesDefaultToTwentyOrTwoKPlusTwo) {
+  // eq. (23)'s fit needs 2k samples: order 26 works without a samples key
+  Scenario s = LoadScenario(WriteScenario("samples", kValid), {"controllers.0.order=26"});
+  EXPECT_EQ(s.controllers[0].sampling.samples, 54);
+  s = LoadScenario(WriteScenario("samples", kValid), {"controllers.0.order=9"});
+  EXPECT_EQ(s.controllers[0].sampling.samples, 20);
+  s = LoadScenario(WriteScenario("samples", kValid), {"controllers.0.order=10"});
+  EXPECT_EQ(s.controllers[0].sampling.samples, 22);
+  // a given count stands, whatever the order
+  s = LoadScenario(WriteScenario("samples", kValid),
+                   {"controllers.0.order=26", "controllers.0.samples=60"});
+  EXPECT_EQ(s.controllers[0].sampling.samples, 60);
+}
+
+TEST(ScenarioLoaderTest, OddSizeWithoutVideoAndTheShortestDurationAreAccepted) {
+  Scenario s = LoadScenario(WriteScenario("odd", kValid),
+                            {"render={width: 641, height: 479, video: false}", "pushes=[]",
+                             "duration=0.01"});
+  EXPECT_EQ(s.render.width, 641);
+  EXPECT_EQ(s.duration, 0.01);
+}
+
+TEST(ScenarioLoaderTest, PathOverTheLimitIsAnError) {
+  // 5000 characters: ENAMETOOLONG, an Error rather than std::filesystem's exception
+  const std::string path = "/tmp/" + std::string(5000, 'a') + ".yaml";
+  EXPECT_NE(ErrorOf(path, false).find(": cannot open file: File name too long"),
+            std::string::npos);
+}
 
 TEST(ScenarioLoaderTest, MissingFileIsAnError) {
   EXPECT_NE(ErrorOf("/nonexistent/scenario.yaml", false).find("cannot open"), std::string::npos);
