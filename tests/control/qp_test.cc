@@ -14,6 +14,14 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// (a, b) as a dynamic vector, filled in place: assigning an Eigen::Vector2d temporary to a
+// VectorXd trips gcc 12's -Warray-bounds false positive under avx
+Eigen::VectorXd Vec2(double a, double b) {
+  Eigen::VectorXd v(2);
+  v << a, b;
+  return v;
+}
+
 // two unknowns: x₀ + x₁ = 1, x₀ − x₁ ≥ −2, 2x₁ ≥ 0.5, −1 ≤ x₀ ≤ 3, x₁ ≤ 4 (x₁ unbounded below)
 QuadraticProgram TwoVariables() {
   QuadraticProgram qp;
@@ -23,9 +31,9 @@ QuadraticProgram TwoVariables() {
   qp.b_eq = Eigen::VectorXd::Constant(1, 1.0);
   qp.A_in.resize(2, 2);
   qp.A_in << 1, -1, 0, 2;
-  qp.b_in = Eigen::Vector2d(-2, 0.5);
-  qp.lower = Eigen::Vector2d(-1, -kInf);
-  qp.upper = Eigen::Vector2d(3, 4);
+  qp.b_in = Vec2(-2, 0.5);
+  qp.lower = Vec2(-1, -kInf);
+  qp.upper = Vec2(3, 4);
   return qp;
 }
 
@@ -98,7 +106,7 @@ TEST(QpTest, RightHandSideScaleIsTheLargestFiniteEntry) {
 TEST(QpTest, ObjectiveIsHalfXHxPlusGx) {
   QuadraticProgram qp = TwoVariables();
   qp.H << 2, 1, 1, 4;
-  qp.g = Eigen::Vector2d(-1, 3);
+  qp.g = Vec2(-1, 3);
   // ½(2·1 + 2·1·2 + 4·4) + (−1 + 6) = ½·22 + 5
   EXPECT_EQ(qp.Objective(Eigen::Vector2d(1, 2)), 16.0);
 }

@@ -109,7 +109,9 @@ TEST(ReducedSimulationTest, TheDiscreteLoopFollowsTheContinuousOneToOrderDt) {
     for (int step = 0; step < steps; ++step) simulation.Step();
     const double error = (simulation.state() - continuous).norm();
     EXPECT_LE(error, 0.05 * x0.norm()) << "dt " << dt;
-    if (previous_error > 0) EXPECT_NEAR(error / previous_error, 0.1, 0.03);
+    if (previous_error > 0) {
+      EXPECT_NEAR(error / previous_error, 0.1, 0.03);
+    }
     previous_error = error;
   }
 }

@@ -67,11 +67,13 @@ TEST(SimulationTest, PushActsForItsIntervalWithItsForce) {
 }
 
 TEST(SimulationTest, EachPushHasTheTipBoundOfItsPointDirectionAndDuration) {
+  // the bounds are computed before the first step; the pushes start within the 0.01 s run
+  // (a push after the run's end is a loader error), their durations 0.1 s and 0.05 s
   Scenario s = MakeScenario("bounds", std::string("duration: 0.01\n") + kController + R"(pushes:
-  - {body: chest, force: [200, 0, 0], start: 0.1, end: 0.2}
-  - {body: chest, force: [200, 0, 0], start: 0.1, end: 0.2, point: [0, -0.17, 0.325]}
-  - {body: chest, force: [0, 0, 100], start: 0.1, end: 0.2}
-  - {body: chest, force: [0, -150, 0], start: 0.1, end: 0.15}
+  - {body: chest, force: [200, 0, 0], start: 0, end: 0.1}
+  - {body: chest, force: [200, 0, 0], start: 0, end: 0.1, point: [0, -0.17, 0.325]}
+  - {body: chest, force: [0, 0, 100], start: 0, end: 0.1}
+  - {body: chest, force: [0, -150, 0], start: 0, end: 0.05}
 )");
   RunResult r = RunScenario(s);
   ASSERT_EQ(r.push_bounds.size(), 4u);
