@@ -1,62 +1,265 @@
 #!/usr/bin/env bash
-# bad input: a non-zero exit and one clear line on stderr naming what is wrong.
+# bad input: exit code 1 and exactly one line on stderr, `hbal: error: ...`, naming the file and
+# line, the key, the option or the value at fault (each pattern is specific to its case); and a
+# failing command leaves nothing behind: no output file, folder or temporary.
 set -u
 hbal=$1
 repo=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-printf '<mujoco>\n  <worldbody>\n    <body name="a">\n  </worldbody>\n' > "$tmp/broken.xml"
+in=$tmp/in      # the inputs
+work=$tmp/work  # the working directory and every output: empty after each failing command
+mkdir -p "$in" "$work"
 fail=0
+cases=0
 
-# expect_error DESCRIPTION PATTERN COMMAND...: exits non-zero, one stderr line matching PATTERN
+# expect_error DESCRIPTION PATTERN COMMAND...: run in $work, exit 1, one stderr line starting
+# `hbal: error: ` and holding PATTERN (a fixed string), nothing written to $work or $in
 expect_error() {
   local what=$1 pattern=$2
   shift 2
-  local err
-  err=$("$@" 2>&1 >/dev/null)
-  local code=$?
-  local lines
+  cases=$((cases + 1))
+  local before err code lines
+  before=$(ls -A "$in")
+  err=$(cd "$work" && "$@" 2>&1 >/dev/null)
+  code=$?
   lines=$(printf '%s\n' "$err" | grep -c .)
-  if [ $code -eq 0 ]; then echo "FAIL $what: exit 0"; fail=1; return; fi
-  if [ $code -ge 128 ]; then echo "FAIL $what: crashed (exit $code)"; fail=1; return; fi
+  if [ $code -ne 1 ]; then echo "FAIL $what: exit $code (not 1): $err"; fail=1; return; fi
   if [ "$lines" -ne 1 ]; then echo "FAIL $what: $lines lines: $err"; fail=1; return; fi
-  if ! grep -q -- "$pattern" <<<"$err"; then echo "FAIL $what: '$err' lacks '$pattern'"; fail=1; return; fi
-  echo "ok   $what: $err"
+  case $err in
+    "hbal: error: "*) ;;
+    *) echo "FAIL $what: no 'hbal: error: ' prefix: $err"; fail=1; return ;;
+  esac
+  if ! grep -qF -- "$pattern" <<<"$err"; then
+    echo "FAIL $what: '$err' lacks '$pattern'"; fail=1; return
+  fi
+  if [ -n "$(ls -A "$work")" ]; then
+    echo "FAIL $what: left $(ls -A "$work" | tr '\n' ' ')"; fail=1
+    rm -rf "${work:?}"/* "$work"/.[!.]* 2>/dev/null
+    return
+  fi
+  if [ "$(ls -A "$in")" != "$before" ]; then echo "FAIL $what: wrote beside its input"; fail=1; return; fi
+  echo "ok   $what: ${err:0:300}"
 }
 
-model="$repo/mjcf/humanoid.xml"
-expect_error "missing mjcf" "nothere.xml" "$hbal" info "$tmp/nothere.xml"
-expect_error "malformed mjcf" "Line number=3" "$hbal" info "$tmp/broken.xml"
-expect_error "unknown body" "left_hoof" "$hbal" info "$model" --contacts left_hoof
-expect_error "unknown body lists names" "left_foot" "$hbal" info "$model" --contacts left_hoof
-expect_error "unknown pose" "crouch" "$hbal" info "$model" --contacts left_foot --pose crouch
-expect_error "no box sole" "box" "$hbal" info "$model" --contacts left_hand
-expect_error "push without contacts" "--contacts" "$hbal" info "$model" --push chest
-expect_error "push unknown body" "chestt" "$hbal" info "$model" --contacts left_foot,right_foot --push chestt
-expect_error "push zero direction" "direction" "$hbal" info "$model" --contacts left_foot,right_foot --push chest --push-direction 0,0
-expect_error "push nan duration" "duration" "$hbal" info "$model" --contacts left_foot,right_foot --push chest --push-duration nan
-expect_error "ik target without contacts" "--contacts" "$hbal" info "$model" --com-shift 0,0.11,0
-expect_error "ik target out of reach" "com" "$hbal" info "$model" --contacts left_foot,right_foot --pose upright --com-shift 0,0.5,0
-expect_error "push com off one sole" "outside" "$hbal" info "$model" --contacts left_foot --pose upright --push chest
-
-# derive and modes
+model=$repo/mjcf/humanoid.xml
 feet=left_foot,right_foot
-out="$tmp/model.json"
-expect_error "k = 0" "1..26" "$hbal" derive "$model" --pose upright --contacts $feet --order 0 -o "$out"
-expect_error "k > rank" "1..26" "$hbal" derive "$model" --pose upright --contacts $feet --order 27 -o "$out"
-expect_error "derive unknown pose" "crouch" "$hbal" derive "$model" --pose crouch --contacts $feet -k 2 -o "$out"
-expect_error "derive unknown body" "left_hoof" "$hbal" derive "$model" --contacts left_hoof -k 2 -o "$out"
-printf '[0, 0, 0.84]' > "$tmp/short.json"
-expect_error "qpos file too short" "short.json" "$hbal" derive "$model" --qpos-file "$tmp/short.json" --contacts $feet -k 2 -o "$out"
-python3 -c "import sys; print('[' + ', '.join(['NaN'] + ['0'] * 38) + ']')" > "$tmp/nan.json"
-expect_error "qpos file with NaN" "nan.json" "$hbal" derive "$model" --qpos-file "$tmp/nan.json" --contacts $feet -k 2 -o "$out"
-python3 -c "import sys; print('[' + ', '.join(['null'] + ['0'] * 38) + ']')" > "$tmp/null.json"
-expect_error "qpos file with null" "entry 0" "$hbal" derive "$model" --qpos-file "$tmp/null.json" --contacts $feet -k 2 -o "$out"
-expect_error "odd sample count" "samples" "$hbal" derive "$model" --pose upright --contacts $feet -k 2 --samples 5 -o "$out"
-if [ -e "$out" ] || ls "$tmp"/model.json.tmp >/dev/null 2>&1; then
-  echo "FAIL a failed derive left $out behind"; fail=1
-fi
-expect_error "modes missing file" "nothere.json" "$hbal" modes "$tmp/nothere.json"
-printf '{"mjcf": "x.xml"}' > "$tmp/partial.json"
-expect_error "modes partial file" "contacts" "$hbal" modes "$tmp/partial.json"
+long=$tmp/$(printf 'a%.0s' $(seq 1 5000))  # one name over NAME_MAX, a path over PATH_MAX
+
+# --help is no error: the help on stdout, exit 0
+help=$("$hbal" --help 2>&1)
+if [ $? -ne 0 ] || ! grep -q "Subcommands:" <<<"$help"; then echo "FAIL hbal --help"; fail=1; fi
+help=$("$hbal" limit -h 2>&1)
+if [ $? -ne 0 ] || ! grep -q "bisect one key" <<<"$help"; then echo "FAIL hbal limit -h"; fail=1; fi
+
+# the argument parser: one line naming the command and the option or value, exit 1
+expect_error "no command" "no command given; the commands: info, derive" "$hbal"
+expect_error "unknown command" "unknown command 'fly'" "$hbal" fly
+expect_error "unknown top-level option" "unknown option '--fly'" "$hbal" --fly
+expect_error "info without mjcf" "info: mjcf is required" "$hbal" info
+expect_error "info unknown option" "info: the following arguments were not expected: red --colour" \
+  "$hbal" info "$model" --colour red
+expect_error "info extra argument" "info: the following argument was not expected: extra.xml" \
+  "$hbal" info "$model" extra.xml
+expect_error "info --com-shift of two numbers" "info: --com-shift: At least 3 required but received 2" \
+  "$hbal" info "$model" --com-shift 1,2
+expect_error "derive -k not an integer" "derive: could not convert: --order = two" \
+  "$hbal" derive "$model" --contacts $feet -k two -o "$work/m.json"
+expect_error "derive without -o" "derive: --output is required" \
+  "$hbal" derive "$model" --contacts $feet -k 2
+expect_error "derive unknown method" "derive: --method: foo not in {sampled,analytic}" \
+  "$hbal" derive "$model" --contacts $feet -k 2 --method foo -o "$work/m.json"
+expect_error "derive negative seed" "derive: --seed must be an integer >= 0 (at most 2^64 - 1), not '-1'" \
+  "$hbal" derive "$model" --pose upright --contacts $feet -k 2 --seed -1 -o "$work/m.json"
+expect_error "derive seed past 2^64" "not '99999999999999999999999'" \
+  "$hbal" derive "$model" --pose upright --contacts $feet -k 2 --seed 99999999999999999999999 \
+  -o "$work/m.json"
+expect_error "modes without file" "modes: model is required" "$hbal" modes
+expect_error "run two scenarios" "run: the following argument was not expected: b.yaml" \
+  "$hbal" run a.yaml b.yaml
+expect_error "run --set without value" "run: --set: 1 required TEXT missing" "$hbal" run a.yaml --set
+expect_error "check without scenarios" "check: scenarios is required" "$hbal" check
+expect_error "limit LOW not a number" "limit: could not convert: low = abc" \
+  "$hbal" limit a.yaml 'duration={}' abc 0.3
+expect_error "limit without HIGH" "limit: high is required" "$hbal" limit a.yaml 'duration={}' 1
+
+# paths: over the OS limit, empty
+expect_error "mjcf path over PATH_MAX" "aaaa.xml: cannot open file" "$hbal" info "$long.xml"
+expect_error "scenario path over PATH_MAX" "aaaa.yaml: cannot open file: File name too long" \
+  "$hbal" run "$long.yaml"
+expect_error "derive -o over PATH_MAX" "aaaa.json: path too long" \
+  "$hbal" derive "$model" --pose upright --contacts $feet -k 2 -o "$long.json"
+expect_error "qpos file over PATH_MAX" "aaaa.json: cannot open file" \
+  "$hbal" derive "$model" --qpos-file "$long.json" --contacts $feet -k 2 -o "$work/m.json"
+expect_error "derive empty -o" "derive: -o is empty: name a file" \
+  "$hbal" derive "$model" --pose upright --contacts $feet -k 2 -o ''
+expect_error "modes empty --render" "modes: --render is empty: name a PNG file" \
+  "$hbal" modes nothere.json --render ''
+
+# mjcf, bodies and poses
+printf '<mujoco>\n  <worldbody>\n    <body name="a">\n  </worldbody>\n' > "$in/broken.xml"
+expect_error "missing mjcf" "nothere.xml: cannot open file" "$hbal" info "$in/nothere.xml"
+expect_error "malformed mjcf" "broken.xml: XML parse error 14: Error=XML_ERROR_MISMATCHED_ELEMENT ErrorID=14 (0xe) Line number=3" \
+  "$hbal" info "$in/broken.xml"
+expect_error "unknown body" "unknown body 'left_hoof'" "$hbal" info "$model" --contacts left_hoof
+expect_error "unknown body lists the bodies" "; bodies: pelvis, left_thigh, left_shin, left_foot" \
+  "$hbal" info "$model" --contacts left_hoof
+expect_error "unknown pose" "unknown pose 'crouch'; poses: upright, default" \
+  "$hbal" info "$model" --contacts left_foot --pose crouch
+expect_error "contact body without a box sole" "contact body 'left_hand' has no box geom to define its sole" \
+  "$hbal" info "$model" --contacts left_hand
+expect_error "info contact body off the floor" "--contacts at pose upright: contact body 'chest' is 0.980 m above the floor" \
+  "$hbal" info "$model" --pose upright --contacts chest
+expect_error "derive contact body off the floor" "contact body 'chest' is 0.980 m above the floor" \
+  "$hbal" derive "$model" --pose upright --contacts chest -k 2 -o "$work/m.json"
+expect_error "push without contacts" "info: --push needs --contacts" "$hbal" info "$model" --push chest
+expect_error "push unknown body" "unknown body 'chestt'" \
+  "$hbal" info "$model" --contacts $feet --push chestt
+expect_error "push zero direction" "the push direction must be a non-zero horizontal vector" \
+  "$hbal" info "$model" --contacts $feet --push chest --push-direction 0,0
+expect_error "push nan duration" "--push-duration must be a positive number of seconds, not nan" \
+  "$hbal" info "$model" --contacts $feet --push chest --push-duration nan
+expect_error "ik target without contacts" "a pose ik target needs --contacts" \
+  "$hbal" info "$model" --com-shift 0,0.11,0
+expect_error "ik target out of reach" "com_shift [0, 0.5, 0] cannot be reached with left_foot, right_foot fixed" \
+  "$hbal" info "$model" --contacts $feet --pose upright --com-shift 0,0.5,0
+expect_error "push com off one sole" "no tip bound for --push chest: the com is outside the support polygon of left_foot" \
+  "$hbal" info "$model" --contacts left_foot --pose upright --push chest
+
+# derive's numbers
+expect_error "k = 0" "order k = 0 is out of range 1..26" \
+  "$hbal" derive "$model" --pose upright --contacts $feet --order 0 -o "$work/m.json"
+expect_error "k > rank" "order k = 27 is out of range 1..26" \
+  "$hbal" derive "$model" --pose upright --contacts $feet --order 27 -o "$work/m.json"
+expect_error "odd sample count" "samples = 5 must be even and at least 2k = 4" \
+  "$hbal" derive "$model" --pose upright --contacts $feet -k 2 --samples 5 -o "$work/m.json"
+
+# qpos files
+printf '[0, 0, 0.84]' > "$in/short.json"
+expect_error "qpos file too short" "short.json: must be a json array of nq = 39 numbers" \
+  "$hbal" derive "$model" --qpos-file "$in/short.json" --contacts $feet -k 2 -o "$work/m.json"
+python3 -c "print('[' + ', '.join(['NaN'] + ['0'] * 38) + ']')" > "$in/nan.json"
+expect_error "qpos file with NaN" "nan.json: not valid json: [json.exception.parse_error.101] parse error at line 1, column 2" \
+  "$hbal" derive "$model" --qpos-file "$in/nan.json" --contacts $feet -k 2 -o "$work/m.json"
+python3 -c "print('[' + ', '.join(['0'] * 7 + ['null'] + ['0'] * 31) + ']')" > "$in/null.json"
+expect_error "qpos file with null" "null.json: entry 7 is not a finite number" \
+  "$hbal" derive "$model" --qpos-file "$in/null.json" --contacts $feet -k 2 -o "$work/m.json"
+python3 -c "print('[' + ', '.join(['0'] * 3 + ['1e999'] + ['0'] * 35) + ']')" > "$in/big.json"
+expect_error "qpos file with 1e999" "big.json: entry 3 is not a finite number ([json.exception.out_of_range.406] number overflow parsing '1e999')" \
+  "$hbal" derive "$model" --qpos-file "$in/big.json" --contacts $feet -k 2 -o "$work/m.json"
+
+# MODEL.json
+"$hbal" derive "$model" --pose upright --contacts $feet -k 2 -o "$tmp/model.json" >/dev/null
+python3 - "$tmp/model.json" "$in" <<'PY'
+import json, sys
+model = json.load(open(sys.argv[1]))
+def write(name, change):
+    m = json.loads(json.dumps(model))
+    change(m)
+    open(sys.argv[2] + '/' + name, 'w').write(json.dumps(m))
+write('partial.json', lambda m: m.pop('contacts'))
+write('k_huge.json', lambda m: m.__setitem__('k', 4294967298))  # int would wrap it to 2
+write('u_null.json', lambda m: m['U'][3].__setitem__(1, None))
+write('dof_short.json', lambda m: m.__setitem__('dof_names', ['a']))
+text = json.dumps(model)
+open(sys.argv[2] + '/eps_big.json', 'w').write(text.replace('"epsilon": ', '"epsilon": 1e999, "x": '))
+open(sys.argv[2] + '/cut.json', 'w').write(text[:300])
+PY
+expect_error "modes missing file" "nothere.json: cannot open file" "$hbal" modes "$in/nothere.json"
+expect_error "modes missing key" "partial.json: missing key 'contacts'" "$hbal" modes "$in/partial.json"
+expect_error "modes integer past int" "k_huge.json: 'k' must be an integer in the range of an int" \
+  "$hbal" modes "$in/k_huge.json"
+expect_error "modes null in U" "u_null.json: 'U' holds a non-number" "$hbal" modes "$in/u_null.json"
+expect_error "modes short dof_names" "dof_short.json: 'dof_names' must have nv = 38 names" \
+  "$hbal" modes "$in/dof_short.json"
+expect_error "modes 1e999" "eps_big.json: 'epsilon' holds a number out of range" \
+  "$hbal" modes "$in/eps_big.json"
+expect_error "modes cut short" "cut.json: not valid json: [json.exception.parse_error.101] parse error at line 1, column 301" \
+  "$hbal" modes "$in/cut.json"
+
+# scenarios: the file and line, or the --set that was given
+cat > "$in/base.yaml" <<YAML
+name: base
+robot: $model
+duration: 0.3
+controllers:
+  - name: balance
+    contacts: [left_foot, right_foot]
+    order: 2
+pushes:
+  - {body: chest, force: [100, 0, 0], start: 0.1, end: 0.2}
+render: {width: 320, height: 240, video: true}
+YAML
+# variant NAME SED: base.yaml changed by one sed expression
+variant() { sed -e "$2" "$in/base.yaml" > "$in/$1.yaml"; }
+run() { "$hbal" run "$@" --no-render --no-plots --out "$work/out"; }
+variant unknown_key '3a gravity: 9.81'
+expect_error "scenario unknown key" "unknown_key.yaml:4: unknown key 'gravity'" run "$in/unknown_key.yaml"
+variant wrong_type 's/duration: 0.3/duration: long/'
+expect_error "scenario wrong type" "wrong_type.yaml:3: 'duration' must be a number" run "$in/wrong_type.yaml"
+variant duplicate '3a name: other'
+expect_error "scenario key given twice" "duplicate.yaml:4: key 'name' given twice (first at line 1)" \
+  run "$in/duplicate.yaml"
+variant late_push 's/start: 0.1, end: 0.2/start: 0.3, end: 0.4/'
+expect_error "push at the end of the run" "late_push.yaml:9: the push starts at 0.3 s, when the run has ended (duration 0.3 s)" \
+  run "$in/late_push.yaml"
+variant short 's/duration: 0.3/duration: 1e-4/'
+expect_error "duration under 10 steps" "short.yaml:3: 'duration' must be at least 0.01 s (10 steps of 1 ms), not 1e-4" \
+  run "$in/short.yaml"
+expect_error "duration over 1e5 s" "base.yaml: 'duration' must be at most 1e5 s, not 1e12 (with --set duration=1e12)" \
+  run "$in/base.yaml" --set duration=1e12
+variant seed '7a\    seed: -1'
+expect_error "negative seed" "seed.yaml:8: 'seed' must not be negative" run "$in/seed.yaml"
+variant odd 's/width: 320/width: 321/'
+expect_error "odd width with video" "odd.yaml:10: 'width' must be even for the video (video: true), not 321" \
+  run "$in/odd.yaml"
+variant fps 's/video: true/video: true, fps: 25/'
+expect_error "fps not 30 or 60" "fps.yaml:10: 'fps' must be 30 or 60" run "$in/fps.yaml"
+variant inf_force 's/force: \[100/force: [.inf/'
+expect_error "infinite force" "inf_force.yaml:9: 'force' must be finite, not .inf" run "$in/inf_force.yaml"
+expect_error "bad --set path" "base.yaml: --set tuning.kp=3: the scenario has no key 'tuning'" \
+  run "$in/base.yaml" --set tuning.kp=3
+expect_error "bad --set yaml" "base.yaml: --set duration=[1: the value is not yaml: end of sequence flow not found" \
+  run "$in/base.yaml" --set 'duration=[1'
+expect_error "--set NaN" "base.yaml: 'duration' must be finite, not .nan (with --set duration=.nan)" \
+  run "$in/base.yaml" --set duration=.nan
+expect_error "--set key given twice" "--set expect={upright: true, upright: false}: key 'upright' given twice" \
+  run "$in/base.yaml" --set 'expect={upright: true, upright: false}'
+expect_error "--set not UTF-8" $'--set name=x\xff: not valid UTF-8' run "$in/base.yaml" --set $'name=x\xff'
+# found when the run starts, against the robot: the line of the controller or push
+variant push_body 's/body: chest/body: torso/'
+expect_error "unknown push body" "push_body.yaml:9: $model: unknown body 'torso'" \
+  run "$in/push_body.yaml"
+variant pose '6a\    nominal_pose: crouch'
+expect_error "unknown pose in a scenario" "pose.yaml:5: controller 'balance': $model: unknown pose 'crouch'" \
+  run "$in/pose.yaml"
+variant rank 's/order: 2/order: 27/'
+expect_error "order above the rank" "rank.yaml:5: controller 'balance': order k = 27 is out of range 1..26" \
+  run "$in/rank.yaml"
+variant chest 's/\[left_foot, right_foot\]/[chest]/'
+expect_error "contact body off the floor" "chest.yaml:5: controller 'balance': at the initial pose: contact body 'chest' is 0.980 m above the floor (its sole must touch it, within 5 mm)" \
+  run "$in/chest.yaml"
+variant shin 's/\[left_foot, right_foot\]/[left_shin, right_foot]/'
+expect_error "contact body without a sole" "shin.yaml:5: controller 'balance': contact body 'left_shin' has no box geom to define its sole" \
+  run "$in/shin.yaml"
+expect_error "empty --out" "run: --out is empty: name an output folder" \
+  "$hbal" run "$in/base.yaml" --out ''
+expect_error "empty --out-root" "check: --out-root is empty: name an output folder" \
+  "$hbal" check "$in/base.yaml" --out-root ''
+expect_error "--out over PATH_MAX" "aaaa: cannot create folder: File name too long" \
+  "$hbal" run "$in/base.yaml" --no-render --out "$long"
+# an existing --out-root: the run's folder in it goes again (a new root is left behind, empty)
+mkdir "$tmp/root"
+expect_error "check names the broken file" "chest.yaml:5: controller 'balance': at the initial pose: contact body 'chest'" \
+  "$hbal" check "$in/chest.yaml" --out-root "$tmp/root"
+if [ -n "$(ls -A "$tmp/root")" ]; then echo "FAIL check left $(ls -A "$tmp/root")"; fail=1; fi
+expect_error "sweep without {}" "'duration' must be KEY=VALUE with {} where the value goes" \
+  "$hbal" sweep "$in/base.yaml" duration 1 --out-root "$work/root"
+expect_error "sweep late push" "base.yaml:9: the push starts at 0.05 s" \
+  "$hbal" sweep "$in/base.yaml" 'pushes.0.start={}' 0.05 --set duration=0.05 --out-root "$work/root"
+expect_error "limit LOW above HIGH" "limit: LOW must be below HIGH, both finite" \
+  "$hbal" limit "$in/base.yaml" 'duration={}' 2 1 --out-root "$work/root"
+
+echo "$cases cases"
+if [ "$cases" -lt 40 ]; then echo "FAIL only $cases cases"; fail=1; fi
 exit $fail
