@@ -303,8 +303,10 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
       if (!log.empty()) solver_check.Check(spec.solver, log.back());
       check_log.clear();
     }
-    // mujoco resets mjData when the accelerations blow up: the run ends there
-    if (d->warning[mjWARN_BADQACC].number > 0) {
+    // mujoco resets mjData when the accelerations, positions or velocities blow up: the run
+    // ends there
+    if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQPOS].number > 0 ||
+        d->warning[mjWARN_BADQVEL].number > 0) {
       if (!result.fell) {
         result.fell = true;
         result.fall_time = time;
