@@ -49,6 +49,9 @@ uint64_t ParseSeed(const std::string& text) {
 void RunDerive(const DeriveArgs& args) {
   if (args.output.empty()) throw Error("derive: -o is empty: name a file");
   const uint64_t seed = ParseSeed(args.seed);
+  if (args.samples_given && args.samples > kMaxSamples) {
+    throw Error("derive: --samples must be at most " + std::to_string(kMaxSamples));
+  }
   // MODEL.json holds the path: json is utf-8
   if (!IsValidUtf8(args.mjcf)) throw Error(args.mjcf + ": the path is not valid UTF-8");
   Robot robot = Robot::Load(args.mjcf);

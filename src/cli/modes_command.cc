@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -62,6 +63,10 @@ void AddModesCommand(CLI::App& app) {
   modes->callback([args, render] {
     if (render->count() > 0 && args->render.empty()) {
       throw Error("modes: --render is empty: name a PNG file");
+    }
+    std::error_code error;
+    if (std::filesystem::is_directory(args->render, error)) {
+      throw Error("modes: --render " + args->render + " is a folder: name a PNG file");
     }
     RunModes(*args);
   });

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -47,6 +48,9 @@ std::string PoseLabel(const PoseOptions& options) {
 }
 
 Eigen::VectorXd ReadQposFile(const std::string& path, int nq) {
+  // a folder opens, and its first read throws std::ios_base::failure
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw Error(path + ": is a folder, not a file");
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open file");
   nlohmann::json value;

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 
@@ -147,6 +148,9 @@ void SaveReducedModel(const ReducedModel& model, const std::string& path) {
 }
 
 ReducedModel LoadReducedModel(const std::string& path) {
+  // a folder opens, and its first read throws std::ios_base::failure
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw Error(path + ": is a folder, not a file");
   std::ifstream in(path);
   if (!in) throw Error(path + ": cannot open file");
   json root;

@@ -261,6 +261,9 @@ ControllerSpec ReadController(const YAML::Node& node, const std::string& file) {
   }
   spec.sampling.samples = DefaultSamples(spec.order);
   r.ReadInt("samples", &spec.sampling.samples);
+  if (spec.sampling.samples > kMaxSamples) {
+    r.Fail(r.Get("samples"), "'samples' must be at most " + std::to_string(kMaxSamples));
+  }
   r.ReadPositive("magnitude", &spec.sampling.magnitude);
   if (r.Has("seed")) {
     int seed = 0;

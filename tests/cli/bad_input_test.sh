@@ -133,12 +133,20 @@ expect_error "k > rank" "order k = 27 is out of range 1..26" \
   "$hbal" derive "$model" --pose upright --contacts $feet --order 27 -o "$work/m.json"
 expect_error "odd sample count" "samples = 5 must be even and at least 2k = 4" \
   "$hbal" derive "$model" --pose upright --contacts $feet -k 2 --samples 5 -o "$work/m.json"
+# 2e9 samples would end in std::bad_alloc
+expect_error "too many samples" "derive: --samples must be at most 10000" \
+  "$hbal" derive "$model" --pose upright --contacts $feet -k 2 --samples 2000000000 \
+  -o "$work/m.json"
 
 # qpos files
 printf '[0, 0, 0.84]' > "$in/short.json"
 expect_error "qpos file too short" "short.json: must be a json array of nq = 39 numbers" \
   "$hbal" derive "$model" --qpos-file "$in/short.json" --contacts $feet -k 2 -o "$work/m.json"
 python3 -c "print('[' + ', '.join(['NaN'] + ['0'] * 38) + ']')" > "$in/nan.json"
+mkdir "$in/folder"
+# a folder opens as a stream, and its first read throws std::ios_base::failure
+expect_error "qpos file is a folder" "folder: is a folder, not a file" \
+  "$hbal" derive "$model" --qpos-file "$in/folder" --contacts $feet -k 2 -o "$work/m.json"
 expect_error "qpos file with NaN" "nan.json: not valid json: [json.exception.parse_error.101] parse error at line 1, column 2" \
   "$hbal" derive "$model" --qpos-file "$in/nan.json" --contacts $feet -k 2 -o "$work/m.json"
 python3 -c "print('[' + ', '.join(['0'] * 7 + ['null'] + ['0'] * 31) + ']')" > "$in/null.json"
@@ -166,6 +174,9 @@ open(sys.argv[2] + '/eps_big.json', 'w').write(text.replace('"epsilon": ', '"eps
 open(sys.argv[2] + '/cut.json', 'w').write(text[:300])
 PY
 expect_error "modes missing file" "nothere.json: cannot open file" "$hbal" modes "$in/nothere.json"
+expect_error "MODEL.json is a folder" "folder: is a folder, not a file" "$hbal" modes "$in/folder"
+expect_error "modes --render a folder" "modes: --render $in/folder is a folder: name a PNG file" \
+  "$hbal" modes "$tmp/model.json" --render "$in/folder"
 expect_error "modes missing key" "partial.json: missing key 'contacts'" "$hbal" modes "$in/partial.json"
 expect_error "modes integer past int" "k_huge.json: 'k' must be an integer in the range of an int" \
   "$hbal" modes "$in/k_huge.json"
@@ -210,6 +221,9 @@ expect_error "duration over 1e5 s" "base.yaml: 'duration' must be at most 1e5 s,
   run "$in/base.yaml" --set duration=1e12
 variant seed '7a\    seed: -1'
 expect_error "negative seed" "seed.yaml:8: 'seed' must not be negative" run "$in/seed.yaml"
+variant samples '7a\    samples: 2000000000'
+expect_error "too many samples in a scenario" "samples.yaml:8: 'samples' must be at most 10000" \
+  run "$in/samples.yaml"
 variant odd 's/width: 320/width: 321/'
 expect_error "odd width with video" "odd.yaml:10: 'width' must be even for the video (video: true), not 321" \
   run "$in/odd.yaml"

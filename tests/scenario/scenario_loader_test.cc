@@ -159,6 +159,9 @@ INSTANTIATE_TEST_SUITE_P(
                    "the push starts at 0.3 s, when the run has ended (duration 0.3 s)", 11},
         BrokenCase{"negative_seed", "    order: 2", "    order: 2\n    seed: -1",
                    "'seed' must not be negative", 10},
+        // 2e9 would end in std::bad_alloc
+        BrokenCase{"too_many_samples", "    order: 2", "    order: 2\n    samples: 2000000000",
+                   "'samples' must be at most 10000", 10},
         BrokenCase{"odd_width_with_video", "width: 640", "width: 641",
                    "'width' must be even for the video (video: true), not 641", 14},
         BrokenCase{"odd_height_with_video", "height: 480", "height: 479",
