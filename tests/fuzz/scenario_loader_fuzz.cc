@@ -24,6 +24,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  hbal::fuzz::RunScenarioLoader(std::string_view(reinterpret_cast<const char*>(data), size), Folder());
+  hbal::fuzz::RunScenarioLoader(
+      std::string_view(reinterpret_cast<const char*>(data), size), Folder());
   return 0;
 }

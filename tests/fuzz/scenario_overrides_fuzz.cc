@@ -1,4 +1,5 @@
-// libFuzzer target: the --set override parser: KEY=VALUE lines, an empty line, a base scenario (fuzz_inputs.h).
+// libFuzzer target: the --set override parser: KEY=VALUE lines, an empty line, a base
+// scenario (fuzz_inputs.h).
 // built with -DHBAL_FUZZ=ON, run by tools/fuzz.sh; every hbal::Error is an expected outcome.
 #include <cstddef>
 #include <cstdint>
@@ -24,6 +25,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  hbal::fuzz::RunScenarioOverrides(std::string_view(reinterpret_cast<const char*>(data), size), Folder());
+  hbal::fuzz::RunScenarioOverrides(
+      std::string_view(reinterpret_cast<const char*>(data), size), Folder());
   return 0;
 }

@@ -106,8 +106,8 @@ struct Finding {
 };
 
 TEST(FuzzRegressions, EachFindingIsAnErrorNamingItsCause) {
-  // found: ASan stack-overflow (a cycle recursed for ever) or a libFuzzer timeout (a value
-  // copied 10^8 times)
+  // the loader's and --set's: an ASan stack-overflow (a cycle recursed for ever) or a libFuzzer
+  // timeout (a value copied 10^8 times)
   const Finding findings[] = {
       {"scenario_loader", "alias_cycle.yaml", ":4: lists and maps nested deeper than 64"},
       {"scenario_loader", "alias_cycle_in_map.yaml", ":5: lists and maps nested deeper than 64"},
@@ -115,15 +115,20 @@ TEST(FuzzRegressions, EachFindingIsAnErrorNamingItsCause) {
       {"scenario_overrides", "alias_cycle", "--set expect.final_support=&a [*a]: the value"},
       {"scenario_overrides", "alias_cycle_in_map", "nests deeper than 64"},
       {"scenario_overrides", "alias_laughs", "holds more than 10000 values"},
+      // the (fixed before the fuzzer ran): json's out_of_range escaped, an int wrapped
+      {"model_io", "number_out_of_range.json", "'epsilon' holds a number out of range"},
+      {"model_io", "int_out_of_range.json", "'nv' must be an integer in the range"},
   };
   const std::string work = fs::current_path().string();
   for (const Finding& f : findings) {
     const fs::path file = testing::RepoPath("tests/fuzz/regressions/") + f.target + "/" + f.file;
     ASSERT_TRUE(fs::is_regular_file(file)) << file;
     const std::string bytes = Read(file);
-    fuzz::Outcome outcome = std::string(f.target) == "scenario_loader"
-                                ? fuzz::RunScenarioLoader(bytes, work)
-                                : fuzz::RunScenarioOverrides(bytes, work);
+    const std::string target = f.target;
+    const Runner run = target == "scenario_loader"      ? Runner(fuzz::RunScenarioLoader)
+                       : target == "scenario_overrides" ? Runner(fuzz::RunScenarioOverrides)
+                                                        : Runner(fuzz::RunModelIo);
+    fuzz::Outcome outcome = run(bytes, work);
     EXPECT_FALSE(outcome.loaded) << file;
     EXPECT_NE(outcome.error.find(f.message), std::string::npos)
         << file << ": " << outcome.error;
