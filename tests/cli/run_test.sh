@@ -106,7 +106,7 @@ check "a misspelt --set key exits 1 with one line naming it ($err)" \
 check "a misspelt --set key leaves no output" test ! -e "$tmp/set_bad"
 
 # hbal sweep: one run per value, in order, each in its own folder; exit 0 though one fails
-"$hbal" sweep "$tmp/strict.yaml" 'expect.q_max={}' 1 1e-9 --set duration=0.1 \
+"$hbal" sweep "$tmp/strict.yaml" 'expect.q_max={}' 1 1e-9 --set duration=0.15 \
   --out-root "$tmp/sweep" > "$tmp/sweep.log" 2>&1
 code=$?
 check "sweep exits 0 when every run ran" test $code -eq 0
@@ -133,9 +133,10 @@ check "sweep without {} exits 1 with one line ($err)" \
 check "sweep without {} runs nothing" test ! -e "$tmp/sweep_bad"
 
 # hbal limit: bisection between a force survived and one not, to the tolerance; every value
-# survived lies below every value that fails
+# survived lies below every value that fails. survived is expect.recovered: 1.5 s, so that a
+# survived push has settled over the last 0.5 s
 "$hbal" limit "$tmp/strict.yaml" 'pushes.0.force=[{}, 0, 0]' 100 400 --tolerance 20 \
-  --out-root "$tmp/limit" > "$tmp/limit.log" 2>&1
+  --set duration=1.5 --out-root "$tmp/limit" > "$tmp/limit.log" 2>&1
 code=$?
 check "limit exits 0 once bracketed" test $code -eq 0
 python3 - "$tmp/limit.log" <<'PY' || fail=1
@@ -151,11 +152,11 @@ ok = ok and min(failed) - max(survived) <= 20 and len(rows) >= 4
 print("ok   limit brackets the largest force survived" if ok else "FAIL limit: " + repr(lines))
 sys.exit(0 if ok else 1)
 PY
-err=$("$hbal" limit "$tmp/strict.yaml" 'pushes.0.force=[{}, 0, 0]' 400 500 \
+err=$("$hbal" limit "$tmp/strict.yaml" 'pushes.0.force=[{}, 0, 0]' 400 500 --set duration=1.5 \
   --out-root "$tmp/limit_low" 2>&1 >/dev/null)
 check "limit whose LOW fails exits 1 with one line ($err)" \
   test $? -eq 1 -a -n "$(grep -F "does not survive LOW = 400" <<<"$err")"
-err=$("$hbal" limit "$tmp/strict.yaml" 'pushes.0.force=[{}, 0, 0]' 10 50 \
+err=$("$hbal" limit "$tmp/strict.yaml" 'pushes.0.force=[{}, 0, 0]' 10 50 --set duration=1.5 \
   --out-root "$tmp/limit_high" 2>&1 >/dev/null)
 check "limit whose HIGH survives exits 1 with one line ($err)" \
   test $? -eq 1 -a -n "$(grep -F "survives HIGH = 50" <<<"$err")"
