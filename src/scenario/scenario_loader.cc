@@ -346,24 +346,23 @@ Expectations ReadExpectations(const YAML::Node& node, const std::string& file) {
     r.ReadBool("recovered", &recovered);
     expect.recovered = recovered;
   }
+  // a map of exactly two positive numbers, {first: a, second: b}
+  auto pair = [&](const char* key, const char* first, double* a, const char* second, double* b) {
+    MapReader values(r.Get(key), file, std::string("'") + key + "'");
+    values.Required(first);
+    values.ReadPositive(first, a);
+    values.Required(second);
+    values.ReadPositive(second, b);
+    values.RejectUnknownKeys();
+  };
   if (r.Has("q_within")) {
-    MapReader within(r.Get("q_within"), file, "'q_within'");
     Expectations::QWithin value;
-    within.Required("limit");
-    within.ReadPositive("limit", &value.limit);
-    within.Required("until");
-    within.ReadPositive("until", &value.until);
-    within.RejectUnknownKeys();
+    pair("q_within", "limit", &value.limit, "until", &value.until);
     expect.q_within = value;
   }
   if (r.Has("com_reached")) {
-    MapReader reached(r.Get("com_reached"), file, "'com_reached'");
     Expectations::ComReached value;
-    reached.Required("within");
-    reached.ReadPositive("within", &value.within);
-    reached.Required("by");
-    reached.ReadPositive("by", &value.by);
-    reached.RejectUnknownKeys();
+    pair("com_reached", "within", &value.within, "by", &value.by);
     expect.com_reached = value;
   }
   if (r.Has("recovery")) {

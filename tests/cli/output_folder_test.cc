@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "model/error.h"
+#include "temp_dir.h"
 
 namespace hbal {
 namespace {
@@ -21,17 +22,9 @@ namespace fs = std::filesystem;
 class OutputFolderTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const char* root = std::getenv("TMPDIR");
-#ifdef HBAL_TEST_TMP_DIR
-    if (root == nullptr) root = HBAL_TEST_TMP_DIR;
-#endif
-    fs::create_directories(root ? root : ".");
-    std::string name = std::string(root ? root : ".") + "/hbal_output_folder_XXXXXX";
-    ASSERT_NE(mkdtemp(name.data()), nullptr);
-    dir_ = name;
+    dir_ = folder_.path();
     run_ = dir_ + "/run";
   }
-  void TearDown() override { fs::remove_all(dir_); }
   void Touch(const std::string& path) {
     fs::create_directories(fs::path(path).parent_path());
     std::ofstream(path) << "x";
@@ -40,6 +33,7 @@ class OutputFolderTest : public ::testing::Test {
     fs::create_directories(run_);
     std::ofstream(run_ + "/manifest.json") << "{\"files\": " << files << "}";
   }
+  hbal::testing::ScopedTempDir folder_{"output_folder"};  // removed with the fixture
   std::string dir_, run_;
 };
 

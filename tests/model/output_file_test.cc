@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "model/error.h"
+#include "temp_dir.h"
 
 namespace hbal {
 namespace {
@@ -39,21 +40,14 @@ std::vector<std::string> Names(const std::string& dir) {
 class OutputFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const char* root = std::getenv("TMPDIR");
-#ifdef HBAL_TEST_TMP_DIR
-    if (root == nullptr) root = HBAL_TEST_TMP_DIR;
-#endif
-    fs::create_directories(root ? root : ".");
-    std::string name = std::string(root ? root : ".") + "/hbal_output_file_XXXXXX";
-    ASSERT_NE(mkdtemp(name.data()), nullptr);
-    dir_ = name;
+    dir_ = folder_.path();
     registered_ = RegisteredTemporaries();
   }
   void TearDown() override {
     // every test gives back what it registered
     EXPECT_EQ(RegisteredTemporaries(), registered_);
-    fs::remove_all(dir_);
   }
+  hbal::testing::ScopedTempDir folder_{"output_file"};  // removed with the fixture
   std::string dir_;
   int registered_ = 0;
 };

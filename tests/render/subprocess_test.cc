@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "model/error.h"
+#include "temp_dir.h"
 
 namespace hbal {
 namespace {
@@ -37,19 +38,12 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 class SubprocessTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    const char* root = std::getenv("TMPDIR");
-#ifdef HBAL_TEST_TMP_DIR
-    if (root == nullptr) root = HBAL_TEST_TMP_DIR;
-#endif
-    fs::create_directories(root ? root : ".");
-    std::string name = std::string(root ? root : ".") + "/hbal_subprocess_XXXXXX";
-    ASSERT_NE(mkdtemp(name.data()), nullptr);
-    dir_ = name;
+    dir_ = folder_.path();
   }
   void TearDown() override {
     EXPECT_EQ(RunningChildren(), 0);  // every child reaped and forgotten
-    fs::remove_all(dir_);
   }
+  hbal::testing::ScopedTempDir folder_{"subprocess"};  // removed with the fixture
   std::string dir_;
 };
 
