@@ -33,18 +33,21 @@ def robot_view(ax, x=0.0, y=0.0, half=0.35, top=1.6, zoom=1.4, bottom=0.0):
     ax.set_axis_off()
 
 
-def save(fig, png):
+def save(fig, png, dpi=100):
     """writes to a temporary name of this process's own and renames it: no half-written png;
-    the temporary removed on any error, or on SIGTERM (hbal stopped by a signal)."""
+    the temporary removed on any error, or on SIGTERM (hbal stopped by a signal). every
+    script's figures go through here (plot_models.py, plot_run.py)."""
     folder, name = os.path.split(png)
     tmp = os.path.join(folder, ".%s.tmp.%d" % (name, os.getpid()))
     try:
-        fig.savefig(tmp, dpi=100, format="png")
+        fig.savefig(tmp, dpi=dpi, format="png")
         os.replace(tmp, png)
     except BaseException:
         if os.path.exists(tmp):
             os.remove(tmp)
         raise
+    finally:
+        plt.close(fig)
 
 
 def main(geometry, png):

@@ -12,6 +12,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+import plot_modes  # noqa: E402  (beside this script: its save)
+
 
 def read(path):
     with open(path, newline="") as f:
@@ -26,19 +28,7 @@ def columns(table, prefix):
 
 
 def save(fig, path):
-    # write to a temporary name of this process's own, then rename: never a half-written
-    # figure; the temporary removed on any error, or on SIGTERM (hbal stopped by a signal)
-    folder, name = os.path.split(path)
-    tmp = os.path.join(folder, ".%s.tmp.%d" % (name, os.getpid()))
-    try:
-        fig.savefig(tmp, dpi=110, format="png")
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        raise
-    finally:
-        plt.close(fig)
+    plot_modes.save(fig, path, dpi=110)
 
 
 def shade_pushes(ax, t, table):

@@ -131,10 +131,10 @@ TEST_F(SubprocessTest, DestructorStopsAndReapsARunningChild) {
 }
 
 TEST_F(SubprocessTest, AChildIgnoringTheStopSignalIsKilledAfterTheGracePeriod) {
-  Subprocess stubborn({"sh", "-c", "trap '' TERM; while :; do sleep 0.05; done"});
+  Subprocess ignores_term({"sh", "-c", "trap '' TERM; while :; do sleep 0.05; done"});
   usleep(200 * 1000);  // the trap set
   const auto start = std::chrono::steady_clock::now();
-  const ExitStatus status = stubborn.Stop();
+  const ExitStatus status = ignores_term.Stop();
   const double seconds = SecondsSince(start);
   EXPECT_TRUE(status.signaled);
   EXPECT_EQ(status.code, SIGKILL);
