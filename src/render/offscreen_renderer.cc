@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include <GL/gl.h>
+#include <GL/glext.h>
 #include <GL/osmesa.h>
 
 #include "model/error.h"
@@ -34,20 +36,21 @@ std::vector<std::string> OffscreenRenderer::CameraNames(const mjModel* m) {
   return names;
 }
 
-OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height,
-                                     const std::string& camera)
-    : model_(m), width_(width), height_(height) {
-  if (width <= 0 || height <= 0) {
-    throw Error("renderer: image size " + std::to_string(width) + "x" + std::to_string(height) +
-                " is not positive");
-  }
+FrameScene::FrameScene(const mjModel* m) {
+  mjv_defaultScene(&scn_);
+  mjv_makeScene(m, &scn_, kMaxGeom);
+}
+
+FrameScene::~FrameScene() { mjv_freeScene(&scn_); }
+
+SceneBuilder::SceneBuilder(const mjModel* m, const std::string& camera) : model_(m) {
   mjv_defaultCamera(&cam_);
   if (camera == "free") {
     mjv_defaultFreeCamera(m, &cam_);
   } else {
     const int id = mj_name2id(m, mjOBJ_CAMERA, camera.c_str());
     if (id < 0) {
-      std::vector<std::string> valid = CameraNames(m);
+      std::vector<std::string> valid = OffscreenRenderer::CameraNames(m);
       valid.push_back("free");
       throw Error("renderer: unknown camera '" + camera + "'; valid: " + Joined(valid));
     }
@@ -55,24 +58,40 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height,
     cam_.fixedcamid = id;
   }
   mjv_defaultOption(&opt_);
-  mjv_defaultScene(&scn_);
-  mjr_defaultContext(&con_);
+}
 
+void SceneBuilder::Update(const mjData* d, const Overlay& overlay, FrameScene* frame) const {
+  mjvScene* scn = frame->scene();
+  // mujoco 2.2 takes a non-const mjData, option and camera here but only reads the first two;
+  // the camera is copied so that builders stay const (a free camera is updated in place)
+  mjvCamera cam = cam_;
+  mjvOption opt = opt_;
+  mjv_updateScene(model_, const_cast<mjData*>(d), &opt, nullptr, &cam, mjCAT_ALL, scn);
+  for (const Arrow& push : overlay.pushes) AddArrow(push, scn);
+  if (overlay.contact_forces) AddContactForces(model_, d, overlay.force_scale, scn);
+  frame->text_ = overlay.text;
+}
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height,
+                                     const std::string& camera)
+    : builder_(m, camera), width_(width), height_(height) {
+  if (width <= 0 || height <= 0) {
+    throw Error("renderer: image size " + std::to_string(width) + "x" + std::to_string(height) +
+                " is not positive");
+  }
+  mjr_defaultContext(&con_);
   os_context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!os_context_) throw Error("renderer: OSMesaCreateContextExt failed");
   os_buffer_.resize(4 * static_cast<std::size_t>(width) * height);
   try {
     MakeCurrent();
-    mjv_makeScene(m, &scn_, kMaxGeom);
-    scene_made_ = true;
-    // the offscreen buffer is sized from the model: raise it on a copy when too small
-    std::unique_ptr<mjModel, void (*)(mjModel*)> copy(nullptr, mj_deleteModel);
-    if (m->vis.global.offwidth < width || m->vis.global.offheight < height) {
-      copy.reset(mj_copyModel(nullptr, m));
-      copy->vis.global.offwidth = std::max(width, m->vis.global.offwidth);
-      copy->vis.global.offheight = std::max(height, m->vis.global.offheight);
-    }
-    mjr_makeContext(copy ? copy.get() : m, &con_, mjFONTSCALE_150);
+    // the render context from a copy: the offscreen buffer raised to the image size when the
+    // model's is smaller, and single-sampled (see the header)
+    std::unique_ptr<mjModel, void (*)(mjModel*)> copy(mj_copyModel(nullptr, m), mj_deleteModel);
+    copy->vis.global.offwidth = std::max(width, m->vis.global.offwidth);
+    copy->vis.global.offheight = std::max(height, m->vis.global.offheight);
+    copy->vis.quality.offsamples = 0;
+    mjr_makeContext(copy.get(), &con_, mjFONTSCALE_150);
     context_made_ = true;
     mjr_setBuffer(mjFB_OFFSCREEN, &con_);
     if (con_.currentBuffer != mjFB_OFFSCREEN) {
@@ -84,11 +103,15 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height,
                   std::to_string(max.height) + " is smaller than " + std::to_string(width) + "x" +
                   std::to_string(height));
     }
+    // mesa reads the rows top down straight into the image when asked; else a flip
+    const char* extensions = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+    pack_invert_ = extensions && std::strstr(extensions, "GL_MESA_pack_invert");
+    if (pack_invert_) glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
   } catch (...) {
     Release();
     throw;
   }
-  bottom_up_.resize(3 * static_cast<std::size_t>(width) * height);
+  if (!pack_invert_) bottom_up_.resize(3 * static_cast<std::size_t>(width) * height);
 }
 
 OffscreenRenderer::~OffscreenRenderer() { Release(); }
@@ -105,36 +128,39 @@ void OffscreenRenderer::Release() {
       OSMesaMakeCurrent(Os(os_context_), os_buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
     mjr_freeContext(&con_);
   }
-  if (scene_made_) mjv_freeScene(&scn_);
   if (os_context_) OSMesaDestroyContext(Os(os_context_));
-  context_made_ = scene_made_ = false;
+  context_made_ = false;
   os_context_ = nullptr;
 }
 
 Image OffscreenRenderer::Render(const mjData* d, const Overlay& overlay) {
+  if (!own_scene_) own_scene_ = std::make_unique<FrameScene>(builder_.model());
+  builder_.Update(d, overlay, own_scene_.get());
+  Image image;
+  Draw(own_scene_.get(), &image);
+  return image;
+}
+
+void OffscreenRenderer::Draw(FrameScene* frame, Image* image) {
   MakeCurrent();
   mjr_setBuffer(mjFB_OFFSCREEN, &con_);
-  // mujoco 2.2 takes a non-const mjData here but only reads it
-  mjv_updateScene(model_, const_cast<mjData*>(d), &opt_, nullptr, &cam_, mjCAT_ALL, &scn_);
-  for (const Arrow& push : overlay.pushes) AddArrow(push, &scn_);
-  if (overlay.contact_forces) AddContactForces(model_, d, overlay.force_scale, &scn_);
-
   const mjrRect viewport = {0, 0, width_, height_};
-  mjr_render(viewport, &scn_, &con_);
-  if (!overlay.text.empty()) {
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, overlay.text.c_str(), nullptr, &con_);
+  mjr_render(viewport, frame->scene(), &con_);
+  if (!frame->text().empty()) {
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, frame->text().c_str(), nullptr, &con_);
+  }
+  image->width = width_;
+  image->height = height_;
+  image->rgb.resize(3 * static_cast<std::size_t>(width_) * height_);
+  if (pack_invert_) {
+    mjr_readPixels(image->rgb.data(), nullptr, viewport, &con_);
+    return;
   }
   mjr_readPixels(bottom_up_.data(), nullptr, viewport, &con_);
-
-  Image image;
-  image.width = width_;
-  image.height = height_;
-  image.rgb.resize(bottom_up_.size());
   const std::size_t row = 3 * static_cast<std::size_t>(width_);
   for (int y = 0; y < height_; ++y) {
-    std::memcpy(&image.rgb[y * row], &bottom_up_[(height_ - 1 - y) * row], row);
+    std::memcpy(&image->rgb[y * row], &bottom_up_[(height_ - 1 - y) * row], row);
   }
-  return image;
 }
 
 }  // namespace hbal

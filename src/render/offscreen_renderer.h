@@ -1,7 +1,9 @@
-// headless rendering of a mujoco model with osmesa (software opengl, no display needed).
+// headless rendering of a mujoco model with osmesa (software opengl, no display needed), in two
+// halves: the scene of a state (cpu, any thread) and its pixels (opengl, the renderer's thread).
 #ifndef HBAL_RENDER_OFFSCREEN_RENDERER_H_
 #define HBAL_RENDER_OFFSCREEN_RENDERER_H_
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,27 +14,71 @@
 
 namespace hbal {
 
-// owns an osmesa context, a mujoco scene and a mujoco render context; makes its context
-// current at each Render, so several renderers may live at once (not across threads).
+// the geoms, lights and camera of one state with its overlay, in a mujoco scene: what a
+// renderer draws. made by SceneBuilder on any thread, then drawn by OffscreenRenderer::Draw;
+// used by one thread at a time (mjr_render sorts its geoms)
+class FrameScene {
+ public:
+  explicit FrameScene(const mjModel* m);
+  ~FrameScene();
+  FrameScene(const FrameScene&) = delete;
+  FrameScene& operator=(const FrameScene&) = delete;
+
+  mjvScene* scene() { return &scn_; }
+  const std::string& text() const { return text_; }
+
+ private:
+  friend class SceneBuilder;
+  mjvScene scn_;
+  std::string text_;  // drawn over the scene, top left
+};
+
+// the cpu half: a camera and mujoco's default visual options for a model. Update reads only
+// the model and the state, so it may run beside a renderer drawing another scene
+class SceneBuilder {
+ public:
+  // camera: a named mjcf camera, or "free" (before any mjcf camera of that name) for
+  // mujoco's default free camera at the model centre; throws Error listing the valid names
+  SceneBuilder(const mjModel* m, const std::string& camera);
+
+  // d must belong to the model and be after mj_forward (mj_contactForce needs the solver's
+  // efc_force for the contact-force lines)
+  void Update(const mjData* d, const Overlay& overlay, FrameScene* frame) const;
+
+  const mjModel* model() const { return model_; }
+
+ private:
+  const mjModel* model_;
+  mjvCamera cam_;
+  mjvOption opt_;
+};
+
+// owns an osmesa context and a mujoco render context; makes its context current at each Draw,
+// so several renderers may live at once on one thread. a renderer belongs to the thread that
+// made it (make it on the thread that draws: see render_thread.h).
 // the model's <visual><global offwidth offheight> may be smaller than the image: the render
 // context is then made from a private copy of the model with both raised to the image size.
+// the copy also sets <quality offsamples="0">: no multisampling, 4x the fragment work in
+// software for anti-aliased edges (2.5x a frame's cost, docs/speed.md); the edges are the only
+// pixels that differ (tests/render/reference_frame_test.cc).
 // mujoco errors during set-up reach mju_user_error: install a throwing handler (Robot::Load
 // does) to get hbal::Error instead of an exit.
 class OffscreenRenderer {
  public:
-  // camera: a named mjcf camera, or "free" (before any mjcf camera of that name) for
-  // mujoco's default free camera at the model centre; throws Error listing the valid names
   OffscreenRenderer(const mjModel* m, int width, int height, const std::string& camera);
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
-  // d must belong to the model given to the constructor and be after mj_forward
-  // (mj_contactForce needs the solver's efc_force for the contact-force lines)
+  // the scene of d (SceneBuilder::Update), drawn
   Image Render(const mjData* d, const Overlay& overlay = Overlay());
+  // draws a scene of this renderer's model into image, rows top to bottom; image is sized on
+  // first use and then reused (no allocation per frame)
+  void Draw(FrameScene* frame, Image* image);
 
   int width() const { return width_; }
   int height() const { return height_; }
+  const SceneBuilder& builder() const { return builder_; }
   // names of the cameras the model defines, in id order
   static std::vector<std::string> CameraNames(const mjModel* m);
 
@@ -40,18 +86,16 @@ class OffscreenRenderer {
   void MakeCurrent();
   void Release();
 
-  const mjModel* model_;
+  SceneBuilder builder_;
   int width_;
   int height_;
   std::vector<unsigned char> os_buffer_;  // osmesa's own rgba buffer
   void* os_context_ = nullptr;            // OSMesaContext, kept opaque for this header
-  bool scene_made_ = false;
   bool context_made_ = false;
-  mjvScene scn_;
+  bool pack_invert_ = false;              // GL_MESA_pack_invert: glReadPixels rows top down
   mjrContext con_;
-  mjvCamera cam_;
-  mjvOption opt_;
-  std::vector<unsigned char> bottom_up_;  // mjr_readPixels output, rows bottom to top
+  std::unique_ptr<FrameScene> own_scene_;  // Render's scene, made on first use
+  std::vector<unsigned char> bottom_up_;  // without pack_invert_: rows bottom to top
 };
 
 }  // namespace hbal

@@ -53,6 +53,10 @@ bool WriteStream(int width, int height, png_bytep* rows, std::FILE* file, PngErr
     return false;
   }
   png_init_io(png, file);
+  // zlib level 3 on the "sub" filter: 3.4x faster than libpng's default (level 6, adaptive
+  // filters) for a 640 x 480 frame and 3 % smaller (docs/speed.md); the pixels are the same
+  png_set_compression_level(png, 3);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
   png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);

@@ -40,12 +40,20 @@ Image HalfSize(const Image& image) {
 
 ScenarioRecorder::ScenarioRecorder(const mjModel* m, const RenderSpec& spec,
                                    const std::string& folder, double timestep,
-                                   FileHook before_write)
+                                   FileHook before_write, int render_threads)
     : spec_(spec),
       folder_(folder),
       before_write_(std::move(before_write)),
-      half_step_(0.5 * timestep),
-      renderer_(m, spec.width, spec.height, spec.camera) {
+      half_step_(0.5 * timestep) {
+  // the renderer first: an unknown camera fails before a file or a process is made
+  if (render_threads > 0) {
+    thread_ = std::make_unique<RenderThread>(
+        m, spec.width, spec.height, spec.camera, [this](const FrameJob& job) { Sink(job); },
+        render_threads, 2 * render_threads);
+  } else {
+    renderer_ = std::make_unique<OffscreenRenderer>(m, spec.width, spec.height, spec.camera);
+    job_ = std::make_unique<FrameJob>(m);
+  }
   std::error_code error;
   std::filesystem::create_directories(folder_ + "/snapshots", error);
   if (error) throw Error(folder_ + "/snapshots: cannot create folder: " + error.message());
@@ -61,7 +69,6 @@ void ScenarioRecorder::OnStep(double time, const mjModel*, const mjData* d,
   const bool snapshot = time + half_step_ >= next_snapshot_;
   const bool frame = video_ && time + half_step_ >= next_frame_;
   if (!snapshot && !frame) return;
-  auto start = std::chrono::steady_clock::now();
   Overlay overlay;
   for (const PushArrow& push : pushes) {
     overlay.pushes.push_back({push.point - kArrowMetresPerNewton * push.force, push.point});
@@ -69,22 +76,36 @@ void ScenarioRecorder::OnStep(double time, const mjModel*, const mjData* d,
   char text[32];
   std::snprintf(text, sizeof(text), "t = %.2f s", time);
   overlay.text = text;
-  Image image = renderer_.Render(d, overlay);
+  FrameJob* job = thread_ ? thread_->Acquire() : job_.get();
+  (thread_ ? thread_->builder() : renderer_->builder()).Update(d, overlay, &job->scene);
   ++output_.rendered_frames;
+  job->snapshot.clear();
   if (snapshot) {
     char name[64];
     std::snprintf(name, sizeof(name), "/snapshots/t_%05.2f.png", time);
     output_.snapshots.push_back(folder_ + name);
-    Write(image, output_.snapshots.back());
-    snapshot_images_.push_back(HalfSize(image));
+    if (before_write_) before_write_(output_.snapshots.back());
+    job->snapshot = output_.snapshots.back();
     next_snapshot_ = ++snapshot_index_ * spec_.snapshot_every;
   }
-  if (frame) {
-    video_->AddFrame(image);
-    next_frame_ = ++frame_index_ / static_cast<double>(spec_.fps);
+  job->video_frame = frame;
+  if (frame) next_frame_ = ++frame_index_ / static_cast<double>(spec_.fps);
+  if (thread_) {
+    thread_->Submit(job);
+    return;
   }
-  output_.render_seconds +=
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto start = std::chrono::steady_clock::now();
+  renderer_->Draw(&job->scene, &job->image);
+  Sink(*job);
+  sink_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void ScenarioRecorder::Sink(const FrameJob& job) {
+  if (!job.snapshot.empty()) {
+    WritePng(job.image, job.snapshot);  // atomic: a unique temporary, renamed
+    snapshot_images_.push_back(HalfSize(job.image));
+  }
+  if (job.video_frame) video_->AddFrame(job.image);
 }
 
 void ScenarioRecorder::Write(const Image& image, const std::string& path) {
@@ -93,6 +114,13 @@ void ScenarioRecorder::Write(const Image& image, const std::string& path) {
 }
 
 RecorderOutput ScenarioRecorder::Finish() {
+  if (thread_) {
+    thread_->Finish();  // every frame drawn and sunk, or the thread's error
+    output_.render_seconds = thread_->busy_seconds();
+    thread_.reset();
+  } else {
+    output_.render_seconds = sink_seconds_;
+  }
   if (video_) {
     video_->Finish();
     video_.reset();

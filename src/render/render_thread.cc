@@ -1,0 +1,171 @@
+#include "render/render_thread.h"
+
+#include <algorithm>
+#include <chrono>
+#include <utility>
+
+#include "model/error.h"
+
+namespace hbal {
+namespace {
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+RenderThread::RenderThread(const mjModel* m, int width, int height, const std::string& camera,
+                           Sink sink, int threads, int slots)
+    : model_(m), builder_(m, camera), sink_(std::move(sink)) {
+  if (threads < 1 || slots < threads) {
+    throw Error("render thread: " + std::to_string(threads) + " threads and " +
+                std::to_string(slots) + " slots (need 1 <= threads <= slots)");
+  }
+  for (int i = 0; i < slots; ++i) {
+    slots_.push_back(std::make_unique<FrameJob>(m));
+    free_.push_back(slots_.back().get());
+  }
+  for (int i = 0; i < threads; ++i) {
+    threads_.emplace_back(&RenderThread::Run, this, width, height, camera);
+  }
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return started_ == threads; });
+  if (error_) {
+    abandon_ = true;
+    lock.unlock();
+    changed_.notify_all();
+    for (std::thread& thread : threads_) thread.join();
+    std::rethrow_exception(error_);
+  }
+}
+
+RenderThread::~RenderThread() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    abandon_ = true;
+  }
+  changed_.notify_all();
+  for (std::thread& thread : threads_) {
+    if (thread.joinable()) thread.join();
+  }
+}
+
+void RenderThread::Fail(std::exception_ptr error) {
+  if (!error_) error_ = error;
+  abandon_ = true;
+  changed_.notify_all();
+}
+
+void RenderThread::Run(int width, int height, const std::string& camera) {
+  // the opengl context is made, used and freed on this thread only
+  std::unique_ptr<OffscreenRenderer> renderer;
+  std::exception_ptr error;
+  try {
+    renderer = std::make_unique<OffscreenRenderer>(model_, width, height, camera);
+  } catch (...) {
+    error = std::current_exception();
+  }
+  std::unique_lock<std::mutex> lock(mutex_);
+  ++started_;
+  if (error) Fail(error);
+  changed_.notify_all();
+  if (!renderer) return;
+  for (;;) {
+    changed_.wait(lock, [this] { return abandon_ || stop_ || !queue_.empty(); });
+    if (abandon_ || queue_.empty()) break;  // abandoned, or stopped with nothing left to draw
+    FrameJob* job = queue_.front();
+    queue_.pop_front();
+    lock.unlock();
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      renderer->Draw(&job->scene, &job->image);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    const double seconds = SecondsSince(start);
+    lock.lock();
+    busy_seconds_ += seconds;
+    if (error) {
+      Fail(error);
+      break;
+    }
+    drawn_.push_back(job);
+    SinkInOrder(&lock);
+  }
+  lock.unlock();
+  renderer.reset();  // its context is this thread's
+}
+
+void RenderThread::SinkInOrder(std::unique_lock<std::mutex>* lock) {
+  if (sinking_) return;  // that thread takes this frame too when its turn comes
+  sinking_ = true;
+  while (!abandon_) {
+    const auto next = std::find_if(drawn_.begin(), drawn_.end(),
+                                   [this](const FrameJob* job) { return job->sequence == sunk_; });
+    if (next == drawn_.end()) break;
+    FrameJob* job = *next;
+    drawn_.erase(next);
+    lock->unlock();
+    const auto start = std::chrono::steady_clock::now();
+    std::exception_ptr error;
+    try {
+      sink_(*job);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    const double seconds = SecondsSince(start);
+    lock->lock();
+    busy_seconds_ += seconds;
+    free_.push_back(job);
+    ++sunk_;
+    changed_.notify_all();
+    if (error) Fail(error);
+  }
+  sinking_ = false;
+}
+
+FrameJob* RenderThread::Acquire() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (finished_) throw Error("render thread: a frame acquired after Finish");
+  changed_.wait(lock, [this] { return error_ || !free_.empty(); });
+  if (error_) std::rethrow_exception(error_);
+  FrameJob* job = free_.back();
+  free_.pop_back();
+  job->snapshot.clear();
+  job->video_frame = false;
+  return job;
+}
+
+void RenderThread::Submit(FrameJob* job) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    job->sequence = submitted_++;
+    queue_.push_back(job);
+  }
+  changed_.notify_all();
+}
+
+void RenderThread::Finish() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    finished_ = true;
+    stop_ = true;
+  }
+  changed_.notify_all();
+  for (std::thread& thread : threads_) {
+    if (thread.joinable()) thread.join();
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (error_) std::rethrow_exception(error_);
+  if (sunk_ != submitted_) {
+    throw Error("render thread: " + std::to_string(submitted_ - sunk_) + " frames not written");
+  }
+}
+
+double RenderThread::busy_seconds() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return busy_seconds_;
+}
+
+}  // namespace hbal
