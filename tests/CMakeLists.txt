@@ -16,7 +16,7 @@ foreach(source ${test_sources})
 endforeach()
 
 # the command line: outputs and one-line errors
-foreach(script info bad_input derive run safe_runs study readme)
+foreach(script info bad_input derive run safe_runs study readme test_robots)
   add_test(NAME cli.${script}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}_test.sh $<TARGET_FILE:hbal>
                    ${HBAL_SOURCE_DIR})
@@ -39,4 +39,13 @@ foreach(file ${scenario_files})
   add_test(NAME sentinel.${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/sentinel_test.sh $<TARGET_FILE:hbal> ${file})
   set_tests_properties(sentinel.${name} PROPERTIES TIMEOUT 900)
+endforeach()
+
+# the small test robots' scenarios (capsule and mesh feet): scenario.test_robots.NAME
+file(GLOB test_robot_scenarios CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/*.yaml)
+foreach(file ${test_robot_scenarios})
+  get_filename_component(name ${file} NAME_WE)
+  add_test(NAME scenario.test_robots.${name}
+           COMMAND $<TARGET_FILE:hbal> check ${file} --out-root ${CMAKE_BINARY_DIR}/scenario_runs)
+  set_tests_properties(scenario.test_robots.${name} PROPERTIES TIMEOUT 900)
 endforeach()

@@ -7,7 +7,7 @@
 #include "cli/figure_geometry.h"
 #include "model/error.h"
 #include "model/pose_ik.h"
-#include "model/sole.h"
+#include "model/contact_surface.h"
 
 namespace hbal {
 
@@ -49,12 +49,12 @@ nlohmann::json ModelsFigureGeometry(const Robot& robot, const std::vector<Reduce
     panel["com"] = Point(com.data());
     const std::vector<int> contacts = robot.BodyIds(model.contacts);
     for (int body : feet) {
-      const Sole sole = FindSole(m, d, body);
+      const ContactSurface sole = FindContactSurface(m, d, body);
       nlohmann::json foot;
       foot["body"] = robot.BodyName(body);
       foot["contact"] = std::find(contacts.begin(), contacts.end(), body) != contacts.end();
-      for (const Eigen::Vector3d& corner : sole.corners) {
-        foot["corners"].push_back(Point(corner.data()));
+      for (const Eigen::Vector3d& point : sole.points) {
+        foot["corners"].push_back(Point(point.data()));
       }
       panel["feet"].push_back(foot);
     }

@@ -16,8 +16,8 @@ namespace hbal {
 
 // the geometry, one panel per model: "title", "skeleton", "red", "green" (as the modes
 // figure), "com" (world, m) and "feet": every body in some model's contacts, each "body",
-// "contact" and its sole's four world "corners". throws Error when titles and models differ in
-// number or a model does not fit the robot
+// "contact" and its sole's world "corners" (its contact points, counter-clockwise). throws
+// Error when titles and models differ in number or a model does not fit the robot
 nlohmann::json ModelsFigureGeometry(const Robot& robot, const std::vector<ReducedModel>& models,
                                     const std::vector<std::string>& titles);
 

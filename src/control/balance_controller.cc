@@ -8,7 +8,7 @@
 
 #include "model/constrained_dynamics.h"
 #include "model/error.h"
-#include "model/sole.h"
+#include "model/contact_surface.h"
 #include "model/tangent.h"
 
 namespace hbal {
@@ -69,6 +69,11 @@ BalanceController::BalanceController(const Robot& robot, const ReducedModel& mod
       w_c_(Eigen::VectorXd::Constant(model.contacts.size(), parameters.w_c)),
       reference_(model.qpos0),
       last_tau_(model.tau0) {
+  // the soles at the nominal pose, carried with the feet every step
+  mju_copy(scratch_->qpos, model.qpos0.data(), m_->nq);
+  mj_kinematics(m_, scratch_.get());
+  surfaces_ = FindContactSurfaces(m_, scratch_.get(), contact_bodies_);
+  contact_points_ = ContactPointCounts(surfaces_);
   if (parameters.controller == "mpc") {
     ContactLimitOptions options;
     options.friction = parameters.friction;
@@ -111,26 +116,26 @@ ControlStep BalanceController::Step(const mjData* measured) {
   ConstrainedDynamics dyn =
       ComputeConstrainedDynamics(m_, scratch_.get(), qpos, qvel, contact_bodies_,
                                  DynamicsTerms::kEquationOfMotion);
-  std::vector<Sole> soles;
-  for (int body : contact_bodies_) soles.push_back(FindSole(m_, scratch_.get(), body));
-  TorqueProblemTerms terms{&dyn, CornerJacobian(m_, scratch_.get(), soles), step.u_star,
-                           qacc_star, w_c_};
+  UpdateContactSurfaces(m_, scratch_.get(), &surfaces_);
+  TorqueProblemTerms terms{&dyn, ContactPointJacobian(m_, scratch_.get(), surfaces_),
+                           step.u_star, qacc_star, w_c_, contact_points_};
   auto qp_start = std::chrono::steady_clock::now();
   TorqueSolution solution = optimizer_.Solve(terms);
   step.qp_us = MicrosecondsSince(qp_start);
   step.status = solution.status;
-  step.expected_fz = Eigen::VectorXd::Constant(soles.size(), std::nan(""));
-  step.expected_cop = Eigen::MatrixX2d::Constant(soles.size(), 2, std::nan(""));
+  step.expected_fz = Eigen::VectorXd::Constant(surfaces_.size(), std::nan(""));
+  step.expected_cop = Eigen::MatrixX2d::Constant(surfaces_.size(), 2, std::nan(""));
   if (solution.status == QpStatus::kSolved) {
     last_tau_ = solution.tau;
     step.corner_forces = solution.corner_forces;
-    for (size_t b = 0; b < soles.size(); ++b) {
+    int point = 0;
+    for (size_t b = 0; b < surfaces_.size(); ++b) {
       double fz = 0;
       Eigen::Vector2d moment = Eigen::Vector2d::Zero();
-      for (int c = 0; c < kSoleCorners; ++c) {
-        const double f = solution.corner_forces[3 * (kSoleCorners * b + c) + 2];
+      for (const Eigen::Vector3d& p : surfaces_[b].points) {
+        const double f = solution.corner_forces[3 * point++ + 2];
         fz += f;
-        moment += f * soles[b].corners[c].head<2>();
+        moment += f * p.head<2>();
       }
       step.expected_fz[b] = fz;
       if (fz > 1e-9) step.expected_cop.row(b) = (moment / fz).transpose();

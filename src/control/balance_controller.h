@@ -17,6 +17,7 @@
 #include "control/observer.h"
 #include "control/qp.h"
 #include "control/torque_optimization.h"
+#include "model/contact_surface.h"
 #include "model/robot.h"
 #include "reduction/reduced_model.h"
 
@@ -29,9 +30,11 @@ struct ControlStep {
   Eigen::VectorXd u_star;     // −K x̂, k (controller: mpc: the mpc's first input)
   bool mpc_fallback = false;  // controller: mpc: its qp was not solved, u* = −K x̂
   Eigen::VectorXd u_applied;  // ÛᵀSᵀ(τ − τ₀) of the applied τ, k
-  Eigen::VectorXd corner_forces;  // the qp's expected corner forces (empty on failure)
+  // the qp's expected force at each contact point, 3 per point in surfaces() order (empty on
+  // failure)
+  Eigen::VectorXd corner_forces;
   // per contact body of the model: the vertical force and centre of pressure (x, y) the qp
-  // expects from its corner forces (NaN on failure)
+  // expects from its point forces (NaN on failure)
   Eigen::VectorXd expected_fz;
   Eigen::MatrixX2d expected_cop;
   QpStatus status = QpStatus::kFailed;
@@ -60,6 +63,9 @@ class BalanceController {
   void set_qp_log(std::vector<LoggedQp>* log) { optimizer_.set_log(log); }
 
   const ReducedModel& model() const { return model_; }
+  // the contact bodies' soles, found at the model's nominal pose and carried with the bodies:
+  // at the last Step's pose
+  const std::vector<ContactSurface>& surfaces() const { return surfaces_; }
   const LinearQuadraticRegulatorResult& lqr() const { return lqr_; }
   const Observer& observer() const { return observer_; }
   int failed_solves() const { return failed_solves_; }
@@ -73,6 +79,8 @@ class BalanceController {
   ReducedModel model_;
   ControlParameters parameters_;
   std::vector<int> contact_bodies_;
+  std::vector<ContactSurface> surfaces_;
+  std::vector<int> contact_points_;  // the number of points of each surface
   LinearQuadraticRegulatorResult lqr_;
   Observer observer_;
   TorqueOptimizer optimizer_;

@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "control/torque_optimization.h"
-#include "model/sole.h"
 
 namespace hbal {
 namespace {
@@ -124,7 +123,7 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   h_.selfadjointView<Eigen::Lower>().rankUpdate(v_.transpose());
   Eigen::MatrixXd& h = qp_.H;
   h = h_.topLeftCorner(nf, nf);
-  for (int i = 0; i < nf; ++i) h(i, i) += terms.w_c[i / (3 * kSoleCorners)];
+  h.diagonal() += PointForceWeights(terms);
   h.triangularView<Eigen::StrictlyUpper>() = h.transpose();
   qp_.g = h_.row(nf).head(nf).transpose();
 

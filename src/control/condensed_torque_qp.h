@@ -1,14 +1,14 @@
-// the torque optimisation of eqs. (29)-(32) condensed onto the corner forces f. the actuated rows
+// the torque optimisation of eqs. (29)-(32) condensed onto the point forces f. the actuated rows
 // of the equation of motion (4) give τ from θ̈ and f; its base rows and the contact constraint
 // (6) fix 18 components of θ̈ given f: with A = [M_b; J_C] and Aᵀ = Q R, θ̈ = Q (ζ₁, ζ₂) where
 // ζ₁ = R⁻ᵀ(c + A_f f) and ζ₂ is free (R = Lᵀ from A Aᵀ = L Lᵀ, A's rows scaled to norm 1; Q is
 // never formed: only Q₁ = AᵀL⁻ᵀ and the projector I − Q₁Q₁ᵀ appear). Q is orthogonal, so
 // W_a (eq. 32) costs ½W_a‖ζ − Qᵀθ̈*‖², and in ζ₂ only that and the rank-k term of u (eq. 30)
 // remain: ζ₂ is minimised out in closed form through a k x k cholesky (push-through identity).
-// what is left is a qp over the 24 corner forces whose only constraints are the friction
-// pyramids; its minimiser, expanded, is the full problem's (the minimiser is unique). for
-// W_τ = 0, no torque limit and an Sᵀ with one nonzero per actuator (one joint each); otherwise
-// TorqueOptimizer::Formulate is used.
+// what is left is a qp over the point forces (3 per contact point: 24 for two box soles) whose
+// only constraints are the friction pyramids; its minimiser, expanded, is the full problem's
+// (the minimiser is unique). for W_τ = 0, no torque limit and an Sᵀ with one nonzero per
+// actuator (one joint each); otherwise TorqueOptimizer::Formulate is used.
 #ifndef HBAL_CONTROL_CONDENSED_TORQUE_QP_H_
 #define HBAL_CONTROL_CONDENSED_TORQUE_QP_H_
 
@@ -31,7 +31,7 @@ class CondensedTorqueQp {
   bool Formulate(const TorqueProblemTerms& terms, const Eigen::MatrixXd& input_map,
                  const Eigen::VectorXd& tau0, const TorqueWeights& weights);
   const QuadraticProgram& qp() const { return qp_; }
-  // θ̈ and τ of the full problem's minimiser with corner forces f, after a true Formulate
+  // θ̈ and τ of the full problem's minimiser with point forces f, after a true Formulate
   void Expand(const TorqueProblemTerms& terms, const Eigen::VectorXd& f, Eigen::VectorXd* qacc,
               Eigen::VectorXd* tau);
 

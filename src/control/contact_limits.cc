@@ -78,14 +78,16 @@ ContactLimits LinearizeContactLimits(const mjModel* m, mjData* d, const ReducedM
   limits.k = k;
 
   // the support polygon of the nominal soles and the moment point o at its vertex mean
-  const SupportPolygon polygon(SolesAt(m, d, model.qpos0, model.contact_bodies));
+  const std::vector<ContactSurface> surfaces =
+      SurfacesAt(m, d, model.qpos0, model.contact_bodies);
+  const SupportPolygon polygon(surfaces);
   limits.polygon = polygon.vertices();
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (const Eigen::Vector2d& v : limits.polygon) mean += v;
   mean /= limits.polygon.size();
   limits.origin << mean, polygon.floor_height();
-  for (const Sole& sole : SolesAt(m, d, model.qpos0, model.contact_bodies)) {
-    for (const Eigen::Vector3d& c : sole.corners) {
+  for (const ContactSurface& surface : surfaces) {
+    for (const Eigen::Vector3d& c : surface.points) {
       limits.yaw_radius = std::max(limits.yaw_radius, std::abs(c.x() - mean.x()) +
                                                           std::abs(c.y() - mean.y()));
     }
@@ -182,17 +184,18 @@ ContactLimits LinearizeContactLimits(const mjModel* m, mjData* d, const ReducedM
   return limits;
 }
 
-Eigen::VectorXd CornerWrench(const std::vector<Sole>& soles, const Eigen::VectorXd& corner_forces,
-                             const Eigen::Vector3d& origin) {
-  if (corner_forces.size() != 3 * kSoleCorners * static_cast<Eigen::Index>(soles.size())) {
-    throw Error("contact limits: 3 corner forces per sole corner");
+Eigen::VectorXd CornerWrench(const std::vector<ContactSurface>& surfaces,
+                             const Eigen::VectorXd& corner_forces, const Eigen::Vector3d& origin) {
+  if (corner_forces.size() != 3 * CountContactPoints(surfaces)) {
+    throw Error("contact limits: 3 corner forces per contact point");
   }
   Eigen::VectorXd w = Eigen::VectorXd::Zero(6);
-  for (size_t b = 0; b < soles.size(); ++b) {
-    for (int c = 0; c < kSoleCorners; ++c) {
-      const Eigen::Vector3d f = corner_forces.segment<3>(3 * (kSoleCorners * b + c));
+  int i = 0;
+  for (const ContactSurface& surface : surfaces) {
+    for (const Eigen::Vector3d& point : surface.points) {
+      const Eigen::Vector3d f = corner_forces.segment<3>(3 * i++);
       w.head<3>() += f;
-      w.tail<3>() += (soles[b].corners[c] - origin).cross(f);
+      w.tail<3>() += (point - origin).cross(f);
     }
   }
   return w;

@@ -14,10 +14,10 @@
 //   normal     F_z ≥ min_normal_force
 //   friction   |F_x|, |F_y| ≤ μ F_z (the sum of the corners' pyramids is the same pyramid)
 //   cop        the centre of pressure (−N_y, N_x)/F_z about o inside every edge of the support
-//              polygon (the convex hull of the nominal soles' corners) by cop_margin
-//   yaw        |N_z| ≤ μ ρ F_z, ρ the largest |dx| + |dy| of a corner from o: what the corners'
-//              pyramids can hold at most (a necessary condition, not a sufficient one)
-// the qp's limits are per corner; on the total wrench these are exactly what they imply for the
+//              polygon (the convex hull of the nominal soles' contact points) by cop_margin
+//   yaw        |N_z| ≤ μ ρ F_z, ρ the largest |dx| + |dy| of a contact point from o: what the
+//              points' pyramids can hold at most (a necessary condition, not a sufficient one)
+// the qp's limits are per point; on the total wrench these are exactly what they imply for the
 // force and the cop (feet side by side share the load freely), and an outer bound for yaw.
 #ifndef HBAL_CONTROL_CONTACT_LIMITS_H_
 #define HBAL_CONTROL_CONTACT_LIMITS_H_
@@ -27,7 +27,7 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
-#include "model/sole.h"
+#include "model/contact_surface.h"
 #include "reduction/reduced_model.h"
 
 namespace hbal {
@@ -84,10 +84,10 @@ Eigen::VectorXd BaseWrench(const mjModel* m, mjData* d, const Eigen::VectorXd& q
                            const Eigen::VectorXd& qvel, const Eigen::VectorXd& qacc,
                            const Eigen::Vector3d& origin);
 
-// the total wrench (F, N about origin), world frame, of corner forces (3 per corner, world
-// frame) at the soles' corners
-Eigen::VectorXd CornerWrench(const std::vector<Sole>& soles, const Eigen::VectorXd& corner_forces,
-                             const Eigen::Vector3d& origin);
+// the total wrench (F, N about origin), world frame, of point forces (3 per contact point,
+// world frame, in surface order) at the surfaces' points
+Eigen::VectorXd CornerWrench(const std::vector<ContactSurface>& surfaces,
+                             const Eigen::VectorXd& corner_forces, const Eigen::Vector3d& origin);
 
 // the centre of pressure (world x, y) of a wrench about a floor point origin; NaN if F_z ≤ 0
 Eigen::Vector2d CentreOfPressure(const Eigen::VectorXd& wrench, const Eigen::Vector3d& origin);

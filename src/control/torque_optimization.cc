@@ -3,19 +3,9 @@
 #include <utility>
 
 #include "model/error.h"
-#include "model/sole.h"
 
 namespace hbal {
 namespace {
-
-// one W_c per contact body and 4 corners per contact body's sole; throws Error otherwise
-void CheckContactWeights(const TorqueProblemTerms& terms) {
-  const int contacts = static_cast<int>(terms.dynamics->Jc.rows()) / 6;
-  if (terms.w_c.size() != contacts ||
-      terms.corner_jacobian.rows() != 3 * kSoleCorners * contacts) {
-    throw Error("torque optimisation: W_c needs one weight per contact body");
-  }
-}
 
 // eq. (29) at x = (θ̈, τ, f): the objective of Formulate's qp, without forming it
 double FullObjective(const TorqueWeights& w, const Eigen::MatrixXd& input_map,
@@ -25,13 +15,36 @@ double FullObjective(const TorqueWeights& w, const Eigen::MatrixXd& input_map,
   double value = 0.5 * w.w_a * s.qacc.squaredNorm() - w.w_a * terms.qacc_star.dot(s.qacc) +
                  0.5 * w.w_u * u.squaredNorm() - w.w_u * u.dot(terms.u_star + input_map * tau0) +
                  0.5 * w.w_tau * s.tau.squaredNorm();
+  const Eigen::VectorXd w_c = PointForceWeights(terms);
   for (int i = 0; i < s.corner_forces.size(); ++i) {
-    value += 0.5 * terms.w_c[i / (3 * kSoleCorners)] * s.corner_forces[i] * s.corner_forces[i];
+    value += 0.5 * w_c[i] * s.corner_forces[i] * s.corner_forces[i];
   }
   return value;
 }
 
 }  // namespace
+
+Eigen::VectorXd PointForceWeights(const TorqueProblemTerms& terms) {
+  const int contacts = static_cast<int>(terms.dynamics->Jc.rows()) / 6;
+  if (terms.w_c.size() != contacts) {
+    throw Error("torque optimisation: W_c needs one weight per contact body");
+  }
+  if (static_cast<int>(terms.contact_points.size()) != contacts) {
+    throw Error("torque optimisation: one point count per contact body");
+  }
+  int points = 0;
+  for (int count : terms.contact_points) points += count;
+  if (terms.corner_jacobian.rows() != 3 * points) {
+    throw Error("torque optimisation: J_p needs 3 rows per contact point");
+  }
+  Eigen::VectorXd weights(3 * points);
+  int row = 0;
+  for (int b = 0; b < contacts; ++b) {
+    weights.segment(row, 3 * terms.contact_points[b]).setConstant(terms.w_c[b]);
+    row += 3 * terms.contact_points[b];
+  }
+  return weights;
+}
 
 Eigen::MatrixXd FrictionPyramidRows(int corners, double friction, int columns, int first) {
   Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(4 * corners, columns);
@@ -63,7 +76,7 @@ QuadraticProgram TorqueOptimizer::Formulate(const TorqueProblemTerms& terms) con
   const int nu = static_cast<int>(tau0_.size());
   const int nf = static_cast<int>(terms.corner_jacobian.rows());
   const int corners = nf / 3;
-  CheckContactWeights(terms);
+  const Eigen::VectorXd w_c = PointForceWeights(terms);
   const int nx = n + nu + nf;
   const int tau_at = n, f_at = n + nu;
   const double inf = std::numeric_limits<double>::infinity();
@@ -74,10 +87,7 @@ QuadraticProgram TorqueOptimizer::Formulate(const TorqueProblemTerms& terms) con
   qp.H.topLeftCorner(n, n).diagonal().setConstant(weights_.w_a);
   qp.H.block(tau_at, tau_at, nu, nu) = weights_.w_u * input_map_.transpose() * input_map_;
   qp.H.block(tau_at, tau_at, nu, nu).diagonal().array() += weights_.w_tau;
-  for (int c = 0; c < corners; ++c) {
-    qp.H.block(f_at + 3 * c, f_at + 3 * c, 3, 3).diagonal().setConstant(
-        terms.w_c[c / kSoleCorners]);
-  }
+  qp.H.block(f_at, f_at, nf, nf).diagonal() = w_c;
   qp.g = Eigen::VectorXd::Zero(nx);
   qp.g.head(n) = -weights_.w_a * terms.qacc_star;                       // eq. (32)
   qp.g.segment(tau_at, nu) =
@@ -108,7 +118,7 @@ TorqueSolution TorqueOptimizer::Solve(const TorqueProblemTerms& terms) {
   TorqueSolution result;
   const int n = static_cast<int>(terms.dynamics->M.rows());
   const int nu = static_cast<int>(tau0_.size());
-  CheckContactWeights(terms);
+  PointForceWeights(terms);  // checks the contact terms
   if (!condensed_.Formulate(terms, input_map_, tau0_, weights_)) {
     QuadraticProgram qp = Formulate(terms);
     QpSolution solution = solver_->Solve(qp);

@@ -19,32 +19,39 @@ struct TorqueWeights {
   double w_u = 1;      // W_u (eq. 30)
   double w_a = 1;      // W_a (eq. 32)
   double w_tau = 0;    // W_τ (eq. 29)
-  double friction = 1;  // μ: |f_x|, |f_y| ≤ μ f_z at every sole corner
+  double friction = 1;  // μ: |f_x|, |f_y| ≤ μ f_z at every contact point
   double torque_limit = std::numeric_limits<double>::infinity();  // |τ| bound, N·m
 };
 
 // the state-dependent terms at one control step
 struct TorqueProblemTerms {
   const ConstrainedDynamics* dynamics;  // M, h, Sᵀ, J_C, J̇_C θ̇ at (θ, θ̇)
-  Eigen::MatrixXd corner_jacobian;      // J_p: 3 rows per sole corner, 4 corners per contact
+  // J_p: 3 rows per contact point (contact_surface.h), the points of each contact body in turn
+  Eigen::MatrixXd corner_jacobian;
   Eigen::VectorXd u_star;               // u*, k
   Eigen::VectorXd qacc_star;            // θ̈* (eq. 31), n
   Eigen::VectorXd w_c;                  // W_c per contact body (the stepping ramp raises one)
+  std::vector<int> contact_points;      // the number of points of each contact body
 };
+
+// the W_c of each point force's component (3 per point), from the per-contact weights; throws
+// Error unless the terms have one weight and one point count per contact body and J_p's rows
+// match the counts
+Eigen::VectorXd PointForceWeights(const TorqueProblemTerms& terms);
 
 struct TorqueSolution {
   QpStatus status = QpStatus::kFailed;
   Eigen::VectorXd tau;            // τ, nu
   Eigen::VectorXd qacc;           // the θ̈ the solution expects
-  Eigen::VectorXd corner_forces;  // the expected contact forces, 3 per corner, world frame
+  Eigen::VectorXd corner_forces;  // the expected contact forces, 3 per point, world frame
   double objective = 0;
 };
 
 // unknowns x = (θ̈, τ, f): minimise ½Z_u + ½Z_a + ½τᵀW_ττ + ½fᵀW_cf (eq. 29) with
 // u = ÛᵀSᵀ(τ − τ₀), subject to the equation of motion (4), M θ̈ + h = Sᵀτ + J_pᵀf, and the
 // contact constraint (6), J_Cθ̈ + J̇_Cθ̇ = 0, so that the expected forces are the ones that keep
-// the soles in place; every corner force in its friction pyramid with f_z ≥ 0, which puts the
-// centre of pressure inside each sole.
+// the soles in place; every point force in its friction pyramid with f_z ≥ 0, which puts the
+// centre of pressure inside each sole (the convex polygon of its points, any number of them).
 // one solved problem, for cross-checking backends on the problems of a real run
 struct LoggedQp {
   QuadraticProgram qp;       // the full problem (Formulate)
@@ -52,8 +59,8 @@ struct LoggedQp {
   QuadraticProgram solved;   // what the backend solved: the condensed qp over f, or qp
 };
 
-// the rows μf_z ∓ f_x ≥ 0, μf_z ∓ f_y ≥ 0 of each corner's friction pyramid, 4 per corner, over
-// `columns` unknowns of which the corner forces start at `first`
+// the rows μf_z ∓ f_x ≥ 0, μf_z ∓ f_y ≥ 0 of each point's friction pyramid, 4 per point, over
+// `columns` unknowns of which the point forces start at `first`
 Eigen::MatrixXd FrictionPyramidRows(int corners, double friction, int columns, int first);
 
 class TorqueOptimizer {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "model/error.h"
-#include "model/sole.h"
+#include "model/contact_surface.h"
 
 namespace hbal {
 
@@ -30,9 +30,9 @@ void CheckContactsOnFloor(const mjModel* m, mjData* d, const Eigen::VectorXd& qp
   mj_kinematics(m, d);
   const double floor = FloorHeight(m);
   for (int body : bodies) {
-    const Sole sole = FindSole(m, d, body);
+    const ContactSurface surface = FindContactSurface(m, d, body);
     double lowest = std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector3d& corner : sole.corners) lowest = std::min(lowest, corner.z());
+    for (const Eigen::Vector3d& point : surface.points) lowest = std::min(lowest, point.z());
     const double height = lowest - floor;
     if (height > kSoleFloorTolerance) {
       const char* name = mj_id2name(m, mjOBJ_BODY, body);

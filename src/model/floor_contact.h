@@ -10,7 +10,7 @@
 
 namespace hbal {
 
-// a sole's lowest corner may stand this far above the floor: 5 mm, well above the sub-mm
+// a sole's lowest point may stand this far above the floor: 5 mm, well above the sub-mm
 // penetration of a keyframe or an ik pose and well below a lifted foot (5 cm in stepping.yaml)
 constexpr double kSoleFloorTolerance = 0.005;
 
@@ -18,8 +18,8 @@ constexpr double kSoleFloorTolerance = 0.005;
 double FloorHeight(const mjModel* m);
 
 // throws Error "contact body 'chest' is 1.181 m above the floor ..." when a contact body's sole
-// (sole.h) has its lowest corner more than kSoleFloorTolerance above the floor at qpos; also
-// the sole error of a body with no box geom. d is scratch
+// (contact_surface.h) has its lowest point more than kSoleFloorTolerance above the floor at
+// qpos; also the error of a body with no collision geom. d is scratch
 void CheckContactsOnFloor(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
                           const std::vector<int>& bodies);
 

@@ -3,13 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
 #include "model/constrained_dynamics.h"
 #include "model/nnls.h"
-#include "model/sole.h"
+#include "model/contact_surface.h"
 
 namespace hbal {
 namespace {
@@ -26,7 +27,7 @@ bool InsidePyramids(const Eigen::VectorXd& forces) {
   return true;
 }
 
-// the least-norm corner forces that balance the unactuated rows with every corner in its
+// the least-norm point forces that balance the unactuated rows with every point in its
 // friction pyramid: f = Eλ, λ ≥ 0 on the pyramid edges (±μ, ±μ, 1), by non-negative least
 // squares with the balance rows weighted far above the norm rows
 Eigen::VectorXd PyramidForces(const Eigen::MatrixXd& balance, const Eigen::VectorXd& load) {
@@ -46,23 +47,29 @@ Eigen::VectorXd PyramidForces(const Eigen::MatrixXd& balance, const Eigen::Vecto
   return edges * SolveNnls(C, d).x;
 }
 
-}  // namespace
-
-ContactTorque ComputeContactTorque(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
-                                   const Eigen::VectorXd& qvel, const Eigen::VectorXd& qacc,
-                                   const std::vector<int>& contact_bodies) {
+// the rule of holding_torque.h on the surfaces found at qpos, or on carried ones
+ContactTorque ContactTorqueOn(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
+                              const Eigen::VectorXd& qvel, const Eigen::VectorXd& qacc,
+                              const std::vector<int>& contact_bodies,
+                              const std::vector<ContactSurface>* carried) {
   const int nv = m->nv;
   ConstrainedDynamics dyn = ComputeConstrainedDynamics(m, d, qpos, qvel, contact_bodies);
-  std::vector<Sole> soles;
-  for (int body : contact_bodies) soles.push_back(FindSole(m, d, body));
-  Eigen::MatrixXd corner_jac = CornerJacobian(m, d, soles);
+  // the surfaces found at qpos, or the given ones carried there
+  std::vector<ContactSurface> surfaces;
+  if (carried) {
+    surfaces = *carried;
+    UpdateContactSurfaces(m, d, &surfaces);
+  } else {
+    surfaces = FindContactSurfaces(m, d, contact_bodies);
+  }
+  Eigen::MatrixXd corner_jac = ContactPointJacobian(m, d, surfaces);
 
   // Z: the generalized directions no actuator reaches (the floating base for a humanoid)
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(dyn.St, Eigen::ComputeFullU);
   svd.setThreshold(1e-9);
   Eigen::MatrixXd z = svd.matrixU().rightCols(nv - svd.rank());
 
-  // least-norm corner forces balancing the unactuated rows of eq. (4)
+  // least-norm point forces balancing the unactuated rows of eq. (4)
   Eigen::VectorXd load = dyn.M * qacc + dyn.h;
   Eigen::MatrixXd balance = z.transpose() * corner_jac.transpose();
   Eigen::VectorXd forces = balance.completeOrthogonalDecomposition().solve(z.transpose() * load);
@@ -79,6 +86,7 @@ ContactTorque ComputeContactTorque(const mjModel* m, mjData* d, const Eigen::Vec
   }
   // actuated rows: Sᵀ τ = M θ̈ + h − J_pᵀ f
   ContactTorque result;
+  result.surfaces = std::move(surfaces);
   result.corner_forces = forces;
   result.tau = dyn.St.completeOrthogonalDecomposition().solve(load - corner_jac.transpose() *
                                                               forces);
@@ -95,10 +103,32 @@ ContactTorque ComputeContactTorque(const mjModel* m, mjData* d, const Eigen::Vec
   return result;
 }
 
+}  // namespace
+
+ContactTorque ComputeContactTorque(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
+                                   const Eigen::VectorXd& qvel, const Eigen::VectorXd& qacc,
+                                   const std::vector<int>& contact_bodies) {
+  return ContactTorqueOn(m, d, qpos, qvel, qacc, contact_bodies, nullptr);
+}
+
+ContactTorque ComputeContactTorque(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
+                                   const Eigen::VectorXd& qvel, const Eigen::VectorXd& qacc,
+                                   const std::vector<ContactSurface>& surfaces) {
+  std::vector<int> bodies;
+  for (const ContactSurface& surface : surfaces) bodies.push_back(surface.body);
+  return ContactTorqueOn(m, d, qpos, qvel, qacc, bodies, &surfaces);
+}
+
 ContactTorque ComputeHoldingTorque(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
                                    const std::vector<int>& contact_bodies) {
   Eigen::VectorXd zero = Eigen::VectorXd::Zero(m->nv);
   return ComputeContactTorque(m, d, qpos, zero, zero, contact_bodies);
+}
+
+ContactTorque ComputeHoldingTorque(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
+                                   const std::vector<ContactSurface>& surfaces) {
+  Eigen::VectorXd zero = Eigen::VectorXd::Zero(m->nv);
+  return ComputeContactTorque(m, d, qpos, zero, zero, surfaces);
 }
 
 }  // namespace hbal

@@ -15,38 +15,19 @@ double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
-// andrew's monotone chain; collinear points dropped
-std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points) {
-  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  std::vector<Eigen::Vector2d> hull(2 * points.size());
-  int k = 0;
-  for (size_t i = 0; i < points.size(); ++i) {
-    while (k >= 2 && Cross(hull[k - 1] - hull[k - 2], points[i] - hull[k - 2]) <= 0) --k;
-    hull[k++] = points[i];
-  }
-  for (int i = static_cast<int>(points.size()) - 2, lower = k + 1; i >= 0; --i) {
-    while (k >= lower && Cross(hull[k - 1] - hull[k - 2], points[i] - hull[k - 2]) <= 0) --k;
-    hull[k++] = points[i];
-  }
-  hull.resize(std::max(k - 1, 0));
-  return hull;
-}
-
 }  // namespace
 
-SupportPolygon::SupportPolygon(const std::vector<Sole>& soles) {
+SupportPolygon::SupportPolygon(const std::vector<ContactSurface>& surfaces) {
   std::vector<Eigen::Vector2d> points;
-  for (const Sole& sole : soles) {
-    for (const Eigen::Vector3d& corner : sole.corners) {
-      points.push_back(corner.head<2>());
-      floor_height_ += corner.z();
+  for (const ContactSurface& surface : surfaces) {
+    for (const Eigen::Vector3d& point : surface.points) {
+      points.push_back(point.head<2>());
+      floor_height_ += point.z();
     }
   }
   if (points.empty()) throw Error("support polygon: no contact soles");
   floor_height_ /= points.size();
-  vertices_ = ConvexHull(points);
+  for (int i : ConvexHullIndices(points)) vertices_.push_back(points[i]);
   if (vertices_.size() < 3) throw Error("support polygon: the soles have no area");
 }
 
@@ -88,22 +69,20 @@ SupportPolygon::Exit SupportPolygon::RayExit(const Eigen::Vector2d& p,
   return exit;
 }
 
-std::vector<Sole> SolesAt(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
-                          const std::vector<int>& contact_bodies) {
+std::vector<ContactSurface> SurfacesAt(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
+                                       const std::vector<int>& contact_bodies) {
   if (qpos.size() != m->nq || !qpos.allFinite()) {
     throw Error("support polygon: qpos needs " + std::to_string(m->nq) + " finite numbers");
   }
   Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = qpos;
   mj_kinematics(m, d);
   mj_comPos(m, d);
-  std::vector<Sole> soles;
-  for (int body : contact_bodies) soles.push_back(FindSole(m, d, body));
-  return soles;
+  return FindContactSurfaces(m, d, contact_bodies);
 }
 
 SupportMargins ComputeSupportMargins(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
                                      const std::vector<int>& contact_bodies) {
-  SupportPolygon polygon(SolesAt(m, d, qpos, contact_bodies));
+  SupportPolygon polygon(SurfacesAt(m, d, qpos, contact_bodies));
   SupportMargins margins;
   margins.com = CenterOfMass(d);
   margins.com_height = margins.com.z() - polygon.floor_height();

@@ -7,18 +7,18 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
-#include "model/sole.h"
+#include "model/contact_surface.h"
 
 namespace hbal {
 
-// the convex hull of the sole corners, projected on the floor (x, y)
+// the convex hull of the contact surfaces' points, projected on the floor (x, y)
 class SupportPolygon {
  public:
-  explicit SupportPolygon(const std::vector<Sole>& soles);
+  explicit SupportPolygon(const std::vector<ContactSurface>& surfaces);
 
   // counter-clockwise; edge i runs from vertex i to vertex i + 1
   const std::vector<Eigen::Vector2d>& vertices() const { return vertices_; }
-  // mean height of the corners, m
+  // mean height of the contact points, m
   double floor_height() const { return floor_height_; }
   bool Contains(const Eigen::Vector2d& p) const;
   // the smallest distance from p to an edge's line, positive inside, negative outside (then the
@@ -50,9 +50,10 @@ struct SupportMargins {
 SupportMargins ComputeSupportMargins(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
                                      const std::vector<int>& contact_bodies);
 
-// the soles of contact_bodies at qpos, with d's kinematics and com positions computed
-std::vector<Sole> SolesAt(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
-                          const std::vector<int>& contact_bodies);
+// the contact surfaces of contact_bodies found at qpos, with d's kinematics and com positions
+// computed
+std::vector<ContactSurface> SurfacesAt(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
+                                       const std::vector<int>& contact_bodies);
 
 }  // namespace hbal
 

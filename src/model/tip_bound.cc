@@ -70,7 +70,7 @@ TipBound ComputeTipBound(const mjModel* m, mjData* d, const Eigen::VectorXd& qpo
   if (!(duration > 0) || !std::isfinite(duration)) {
     throw Error("tip bound: the push duration must be positive");
   }
-  SupportPolygon polygon(SolesAt(m, d, qpos, contact_bodies));
+  SupportPolygon polygon(SurfacesAt(m, d, qpos, contact_bodies));
   const Eigen::Vector3d com = CenterOfMass(d);
   Eigen::Vector2d ground = com.head<2>();
   if (!polygon.Contains(ground)) {

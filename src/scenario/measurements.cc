@@ -96,17 +96,31 @@ std::vector<PushArrow> ApplyPushes(const mjModel* m, mjData* d, const std::vecto
   return arrows;
 }
 
-CapturePoint MeasureCapturePoint(const mjModel* m, mjData* d,
-                                 const std::vector<int>& contact_bodies, double omega) {
+namespace {
+
+CapturePoint CapturePointOn(const mjModel* m, mjData* d,
+                            const std::vector<ContactSurface>& surfaces, double omega) {
   mj_subtreeVel(m, d);
   CapturePoint capture;
   // body 0's subtree is the whole robot
   capture.xi = Eigen::Map<const Eigen::Vector2d>(d->subtree_com) +
                Eigen::Map<const Eigen::Vector2d>(d->subtree_linvel) / omega;
-  std::vector<Sole> soles;
-  for (int body : contact_bodies) soles.push_back(FindSole(m, d, body));
-  capture.margin = SupportPolygon(soles).SignedMargin(capture.xi);
+  capture.margin = SupportPolygon(surfaces).SignedMargin(capture.xi);
   return capture;
+}
+
+}  // namespace
+
+CapturePoint MeasureCapturePoint(const mjModel* m, mjData* d,
+                                 const std::vector<int>& contact_bodies, double omega) {
+  return CapturePointOn(m, d, FindContactSurfaces(m, d, contact_bodies), omega);
+}
+
+CapturePoint MeasureCapturePoint(const mjModel* m, mjData* d,
+                                 const std::vector<ContactSurface>& surfaces, double omega) {
+  std::vector<ContactSurface> carried = surfaces;
+  UpdateContactSurfaces(m, d, &carried);
+  return CapturePointOn(m, d, carried, omega);
 }
 
 std::vector<PushBound> PushBounds(const Robot& robot, const Eigen::VectorXd& initial,

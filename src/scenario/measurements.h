@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
+#include "model/contact_surface.h"
 #include "model/robot.h"
 #include "scenario/scenario.h"
 
@@ -55,15 +56,19 @@ std::vector<PushArrow> ApplyPushes(const mjModel* m, mjData* d, const std::vecto
                                    const std::vector<int>& push_bodies, double time);
 
 // the linear inverted pendulum's capture point of the com, ξ = c + ċ/ω on the floor (x, y), and its
-// signed margin to the support polygon of contact_bodies' soles (m, positive inside): outside
-// it, no centre of pressure under the feet stops the com. at d's kinematics and velocities
-// (mj_step1 or mj_forward done); runs mj_subtreeVel
+// signed margin to the support polygon of the contact bodies' soles (m, positive inside):
+// outside it, no centre of pressure under the feet stops the com. at d's kinematics and
+// velocities (mj_step1 or mj_forward done); runs mj_subtreeVel. the soles found at d's pose, or
+// given surfaces (a controller's, found at its nominal pose) carried to it: these keep a tilting
+// foot's points, as the controller does
 struct CapturePoint {
   Eigen::Vector2d xi;
   double margin = 0;
 };
 CapturePoint MeasureCapturePoint(const mjModel* m, mjData* d,
                                  const std::vector<int>& contact_bodies, double omega);
+CapturePoint MeasureCapturePoint(const mjModel* m, mjData* d,
+                                 const std::vector<ContactSurface>& surfaces, double omega);
 
 // a push against the ankle-strategy bound of model/tip_bound.h, at the initial pose on the first
 // controller's contacts: the largest force the robot, rigid and pivoting on its support edge,

@@ -323,7 +323,7 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     reduced->Step();
     if (controlled) fidelity->Add(time, control.y, row.q_reduced);
     const CapturePoint capture =
-        MeasureCapturePoint(m, d, model.contact_bodies, result.capture_omega);
+        MeasureCapturePoint(m, d, controller->surfaces(), result.capture_omega);
     if (controlled) RecordCapturePoint(capture, time, step == 0, &result);
     if (step >= steps - window_steps) {
       RecordEndWindow(m, d, model, control.y, controlled, step == steps - window_steps,

@@ -106,7 +106,10 @@ expect_error "unknown body lists the bodies" "; bodies: pelvis, left_thigh, left
   "$hbal" info "$model" --contacts left_hoof
 expect_error "unknown pose" "unknown pose 'crouch'; poses: upright, default" \
   "$hbal" info "$model" --contacts left_foot --pose crouch
-expect_error "contact body without a box sole" "contact body 'left_hand' has no box geom to define its sole" \
+printf '<mujoco>\n  <worldbody>\n    <geom type="plane" size="1 1 0.1"/>\n    <body name="ghost" pos="0 0 0.1">\n      <freejoint/>\n      <geom type="sphere" size="0.1" contype="0" conaffinity="0"/>\n    </body>\n  </worldbody>\n</mujoco>\n' > "$in/ghost.xml"
+expect_error "contact body without a collision geom" "contact body 'ghost' has no collision geom (contype or conaffinity non-zero) to define its sole: add one, or name contact sites for it" \
+  "$hbal" info "$in/ghost.xml" --contacts ghost
+expect_error "contact body whose sole is off the floor" "--contacts at pose default: contact body 'left_hand' is 0.668 m above the floor" \
   "$hbal" info "$model" --contacts left_hand
 expect_error "info contact body off the floor" "--contacts at pose upright: contact body 'chest' is 0.980 m above the floor" \
   "$hbal" info "$model" --pose upright --contacts chest
@@ -295,7 +298,7 @@ variant chest 's/\[left_foot, right_foot\]/[chest]/'
 expect_error "contact body off the floor" "chest.yaml:5: controller 'balance': at the initial pose: contact body 'chest' is 0.980 m above the floor (its sole must touch it, within 5 mm)" \
   run "$in/chest.yaml"
 variant shin 's/\[left_foot, right_foot\]/[left_shin, right_foot]/'
-expect_error "contact body without a sole" "shin.yaml:5: controller 'balance': contact body 'left_shin' has no box geom to define its sole" \
+expect_error "contact body with its sole off the floor" "shin.yaml:5: controller 'balance': at the initial pose: contact body 'left_shin' is 0.087 m above the floor (its sole must touch it, within 5 mm)" \
   run "$in/shin.yaml"
 expect_error "empty --out" "run: --out is empty: name an output folder" \
   "$hbal" run "$in/base.yaml" --out ''

@@ -18,7 +18,6 @@
 #include "model/error.h"
 #include "model/pose_ik.h"
 #include "model/robot.h"
-#include "model/sole.h"
 #include "reduction/reduced_model.h"
 #include "temp_dir.h"
 #include "test_paths.h"
@@ -147,7 +146,7 @@ TEST_F(ModelsFigureTest, GeometryMarksTheContactFeetAndTheCom) {
     for (const nlohmann::json& foot : panel["feet"]) {
       ASSERT_EQ(foot["corners"].size(), 4u);
       if (foot["body"] != "left_foot") continue;
-      for (int c = 0; c < kSoleCorners; ++c) {
+      for (int c = 0; c < 4; ++c) {
         EXPECT_TRUE(Near(leg.sole_corners, Vec(foot["corners"][c]), tolerance))
             << Vec(foot["corners"][c]).transpose();
       }

@@ -8,7 +8,7 @@
 #include "control/ipopt_qp_solver.h"
 #include "model/constrained_dynamics.h"
 #include "model/robot.h"
-#include "model/sole.h"
+#include "model/contact_surface.h"
 #include "reduction/reduced_model.h"
 #include "test_paths.h"
 
@@ -32,10 +32,9 @@ class TorqueOptimizationTest : public ::testing::Test {
                        const VectorXd& qacc_star, QuadraticProgram* qp = nullptr) {
     mjData* d = robot_.data();
     dynamics_ = ComputeConstrainedDynamics(robot_.model(), d, qpos, qvel, bodies_);
-    std::vector<Sole> soles;
-    for (int body : bodies_) soles.push_back(FindSole(robot_.model(), d, body));
-    TorqueProblemTerms terms{&dynamics_, CornerJacobian(robot_.model(), d, soles), u_star,
-                             qacc_star, VectorXd::Constant(2, 1e-3)};
+    const std::vector<ContactSurface> soles = FindContactSurfaces(robot_.model(), d, bodies_);
+    TorqueProblemTerms terms{&dynamics_, ContactPointJacobian(robot_.model(), d, soles), u_star,
+                             qacc_star, VectorXd::Constant(2, 1e-3), ContactPointCounts(soles)};
     TorqueOptimizer optimizer(model_.input_map, model_.tau0, TorqueWeights{},
                               std::make_unique<IpoptQpSolver>());
     if (qp) *qp = optimizer.Formulate(terms);

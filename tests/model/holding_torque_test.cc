@@ -6,7 +6,7 @@
 
 #include "model/pose_ik.h"
 #include "model/robot.h"
-#include "model/sole.h"
+#include "model/contact_surface.h"
 #include "test_paths.h"
 
 namespace hbal {

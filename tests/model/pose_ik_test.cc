@@ -9,9 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "model/contact_ik.h"
+#include "model/contact_surface.h"
 #include "model/error.h"
 #include "model/robot.h"
-#include "model/sole.h"
 #include "model/tangent.h"
 #include "test_paths.h"
 
@@ -146,9 +146,11 @@ TEST_F(PoseIkTest, ComLeftIsStaticallyFeasible) {
   Vector3d com = Com(qpos);
   std::vector<Vector2d> corners;
   for (int foot : feet_) {
-    Sole sole = FindSole(m_, d_, foot);
-    EXPECT_EQ(mj_id2name(m_, mjOBJ_GEOM, sole.geom), robot_.BodyName(foot) + "_sole");
-    for (const Vector3d& corner : sole.corners) corners.push_back(corner.head<2>());
+    ContactSurface sole = FindContactSurface(m_, d_, foot);
+    for (const ContactAnchor& anchor : sole.anchors) {
+      EXPECT_EQ(mj_id2name(m_, mjOBJ_GEOM, anchor.geom), robot_.BodyName(foot) + "_sole");
+    }
+    for (const Vector3d& corner : sole.points) corners.push_back(corner.head<2>());
   }
   // the outer edge of the left sole is 0.14 m left: 3 cm to spare, at least 1 cm asserted
   double margin = InsideMargin(ConvexHull(corners), com.head<2>());

@@ -1,6 +1,8 @@
 #include "model/support_polygon.h"
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -10,9 +12,9 @@
 namespace hbal {
 namespace {
 
-Sole SoleWithCorners(std::array<Eigen::Vector3d, kSoleCorners> corners) {
-  Sole sole;
-  sole.corners = corners;
+ContactSurface SoleWithCorners(std::vector<Eigen::Vector3d> corners) {
+  ContactSurface sole;
+  sole.points = std::move(corners);
   return sole;
 }
 
@@ -54,11 +56,11 @@ TEST(SupportPolygonTest, HumanoidMarginsAreTheSoleExtentsAroundTheCom) {
   Eigen::VectorXd upright = robot.PoseQpos("upright");
   std::vector<int> feet = robot.BodyIds({"left_foot", "right_foot"});
   SupportMargins margins = ComputeSupportMargins(robot.model(), robot.data(), upright, feet);
-  std::vector<Sole> soles = SolesAt(robot.model(), robot.data(), upright, feet);
+  std::vector<ContactSurface> soles = SurfacesAt(robot.model(), robot.data(), upright, feet);
   // the feet are level and side by side, so the polygon is the corners' bounding box
   double x_max = -1e9, x_min = 1e9, y_max = -1e9, y_min = 1e9;
-  for (const Sole& sole : soles) {
-    for (const Eigen::Vector3d& c : sole.corners) {
+  for (const ContactSurface& sole : soles) {
+    for (const Eigen::Vector3d& c : sole.points) {
       x_max = std::max(x_max, c.x()), x_min = std::min(x_min, c.x());
       y_max = std::max(y_max, c.y()), y_min = std::min(y_min, c.y());
     }
@@ -69,7 +71,7 @@ TEST(SupportPolygonTest, HumanoidMarginsAreTheSoleExtentsAroundTheCom) {
   EXPECT_NEAR(margins.backward, margins.com.x() - x_min, 1e-9);
   EXPECT_NEAR(margins.left, y_max - margins.com.y(), 1e-9);
   EXPECT_NEAR(margins.right, margins.com.y() - y_min, 1e-9);
-  EXPECT_NEAR(margins.com_height, margins.com.z() - soles[0].corners[0].z(), 1e-9);
+  EXPECT_NEAR(margins.com_height, margins.com.z() - soles[0].points[0].z(), 1e-9);
   EXPECT_NEAR(margins.lipm_omega, std::sqrt(9.81 / margins.com_height), 1e-12);
   // and the com is the whole robot's: mass-weighted body coms
   Eigen::Vector3d com = Eigen::Vector3d::Zero();

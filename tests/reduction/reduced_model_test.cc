@@ -15,7 +15,7 @@
 #include "model/error.h"
 #include "model/pose_ik.h"
 #include "model/robot.h"
-#include "model/sole.h"
+#include "model/contact_surface.h"
 #include "model/tangent.h"
 #include "reduction/model_io.h"
 #include "temp_dir.h"
@@ -81,7 +81,7 @@ TEST_F(ReducedModelTest, OneModeModelIsAnUnstablePendulum) {
   Eigen::Map<VectorXd>(d->qpos, m->nq) = upright_;
   mj_kinematics(m, d);
   mj_comPos(m, d);
-  double sole_z = FindSole(m, d, robot_.BodyId("left_foot")).center.z();
+  double sole_z = FindContactSurface(m, d, robot_.BodyId("left_foot")).Center().z();
   double h_com = d->subtree_com[2] - sole_z;
   double pendulum = std::sqrt(9.81 / h_com);
   Eigen::EigenSolver<MatrixXd> eigen(model.A);

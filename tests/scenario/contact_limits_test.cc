@@ -26,7 +26,7 @@ namespace {
 struct ReplayedStep {
   Eigen::VectorXd x_hat, u_applied, u_star;
   Eigen::VectorXd qp_wrench;  // of the qp's corner forces, about the limits' origin
-  std::vector<Sole> soles;
+  std::vector<ContactSurface> soles;  // where the qp put its corner forces
   Eigen::VectorXd corner_forces;
   Eigen::VectorXd base_wrench;  // the base rows of eq. (4) at the state and the qp's θ̈
 };
@@ -85,7 +85,7 @@ Replay* Record(const std::string& path, double duration,
       r.u_applied = step.u_applied;
       r.u_star = step.u_star;
       MjDataPtr scratch = setup.robot.MakeData();
-      r.soles = SolesAt(m, scratch.get(), qpos[i], controller.model().contact_bodies);
+      r.soles = controller.surfaces();
       r.corner_forces = step.corner_forces;
       if (step.status == QpStatus::kSolved) {
         r.qp_wrench = CornerWrench(r.soles, step.corner_forces, out->limits.origin);
@@ -111,16 +111,17 @@ std::vector<int> QpActiveEdges(const ContactLimits& limits, const ReplayedStep& 
   std::vector<int> active;
   const int n = static_cast<int>(limits.polygon.size());
   double fz_total = 0;
-  for (size_t b = 0; b < r.soles.size(); ++b)
-    for (int c = 0; c < kSoleCorners; ++c) fz_total += r.corner_forces[3 * (4 * b + c) + 2];
+  for (int c = 0; c < r.corner_forces.size() / 3; ++c) fz_total += r.corner_forces[3 * c + 2];
   for (int e = 0; e < n; ++e) {
     const Eigen::Vector2d v = limits.polygon[e], w = limits.polygon[(e + 1) % n];
     const Eigen::Vector2d normal = Eigen::Vector2d(w.y() - v.y(), v.x() - w.x()).normalized();
     double off_edge = 0;
-    for (size_t b = 0; b < r.soles.size(); ++b) {
-      for (int c = 0; c < kSoleCorners; ++c) {
-        const double distance = normal.dot(r.soles[b].corners[c].head<2>() - v);
-        if (distance < -0.01) off_edge += r.corner_forces[3 * (4 * b + c) + 2];
+    int c = 0;
+    for (const ContactSurface& sole : r.soles) {
+      for (const Eigen::Vector3d& point : sole.points) {
+        const double distance = normal.dot(point.head<2>() - v);
+        if (distance < -0.01) off_edge += r.corner_forces[3 * c + 2];
+        ++c;
       }
     }
     if (off_edge <= 1e-6 * fz_total) active.push_back(e);
