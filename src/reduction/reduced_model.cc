@@ -32,9 +32,13 @@ void StateSpace(const Eigen::VectorXd& sigma, const Eigen::MatrixXd& g, const Ei
 }
 
 ReducedModel DeriveReducedModel(const Robot& robot, const Eigen::VectorXd& qpos0,
-                                const DeriveOptions& options) {
+                                const DeriveOptions& options, DeriveWorkspace* workspace) {
   const mjModel* m = robot.model();
   mjData* d = robot.data();
+  if (workspace && &workspace->robot() != &robot) {
+    throw Error("derivation: the workspace belongs to another robot");
+  }
+  const std::vector<mjData*> data = workspace ? workspace->data() : std::vector<mjData*>{d};
   if (qpos0.size() != m->nq) {
     throw Error("qpos0 has " + std::to_string(qpos0.size()) + " numbers; the model has nq = " +
                 std::to_string(m->nq));
@@ -53,14 +57,21 @@ ReducedModel DeriveReducedModel(const Robot& robot, const Eigen::VectorXd& qpos0
   model.method = options.method == TermsMethod::kSampled ? "sampled" : "analytic";
   model.selection = ModeSelectionName(options.selection);
 
-  // eq. (8)
-  ContactTorque hold = ComputeHoldingTorque(m, d, qpos0, model.contact_bodies);
+  // eq. (8) and Φ₀ (eq. 7), one on each of two threads
+  ContactTorque hold;
+  ConstrainedDynamics dyn0;
+  ParallelFor(2, data, [&](int i, mjData* scratch) {
+    if (i == 0) {
+      hold = ComputeHoldingTorque(m, scratch, qpos0, model.contact_bodies);
+    } else {
+      dyn0 = ComputeConstrainedDynamics(m, scratch, qpos0, Eigen::VectorXd::Zero(m->nv),
+                                        model.contact_bodies, DynamicsTerms::kPhiOnly);
+    }
+  });
   model.tau0 = hold.tau;
   model.tau0_floor_can_hold = hold.FloorCanHold();
 
   // eqs. (11)-(12), (24)-(27)
-  ConstrainedDynamics dyn0 = ComputeConstrainedDynamics(
-      m, d, qpos0, Eigen::VectorXd::Zero(m->nv), model.contact_bodies, DynamicsTerms::kPhiOnly);
   ModeBasis basis = SelectModes(dyn0.Phi, options.order, options.selection, options.rank_tolerance);
   model.rank = basis.rank;
   model.singular_values = basis.singular_values;
@@ -69,12 +80,14 @@ ReducedModel DeriveReducedModel(const Robot& robot, const Eigen::VectorXd& qpos0
   model.U = basis.U;
   model.input_map = basis.U.transpose() * dyn0.St;
 
-  // eqs. (10), (21)-(23)
-  Linearization lin = Linearize(m, d, qpos0, model.tau0, model.contact_bodies, options.epsilon);
+  // eqs. (10), (21)-(22): only Γ Û and Λ Û are needed, along the k modes
+  ModeLinearization lin = LinearizeAlongModes(m, data, qpos0, model.tau0, model.contact_bodies,
+                                              basis.U, options.epsilon);
   model.G_analytic = AnalyticG(lin, basis);
   model.C_analytic = AnalyticC(lin, basis);
-  SampledTerms sampled =
-      FitSampledTerms(m, d, qpos0, model.tau0, model.contact_bodies, basis, options.sampling);
+  // eq. (23)
+  SampledTerms sampled = FitSampledTerms(m, data, qpos0, model.tau0, model.contact_bodies, basis,
+                                         model.input_map, options.sampling);
   model.G_sampled = sampled.G;
   model.C_sampled = sampled.C;
   model.G_fit_residual = sampled.G_residual;

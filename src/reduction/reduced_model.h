@@ -10,6 +10,7 @@
 #include <mujoco/mujoco.h>
 
 #include "model/robot.h"
+#include "reduction/derive_workspace.h"
 #include "reduction/mode_selection.h"
 #include "reduction/sampled_terms.h"
 
@@ -70,10 +71,13 @@ struct ReducedModel {
 void StateSpace(const Eigen::VectorXd& sigma, const Eigen::MatrixXd& g, const Eigen::MatrixXd& c,
                 Eigen::MatrixXd* a, Eigen::MatrixXd* b);
 
-// derives the model at qpos0: τ₀, Φ₀ and its modes, Γ and Λ, Ĝ and Ĉ (both methods), A, B.
+// derives the model at qpos0: τ₀, Φ₀ and its modes, Γ Û and Λ Û, Ĝ and Ĉ (both methods), A, B.
+// the evaluations of eq. (7) are shared among the workspace's threads (none: the robot's own
+// scratch data alone); the model is the same for any number of threads, to the bit.
 // throws Error on an unknown body, k out of range, or a qpos0 of the wrong size or not finite.
 ReducedModel DeriveReducedModel(const Robot& robot, const Eigen::VectorXd& qpos0,
-                                const DeriveOptions& options);
+                                const DeriveOptions& options,
+                                DeriveWorkspace* workspace = nullptr);
 
 }  // namespace hbal
 

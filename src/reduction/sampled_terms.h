@@ -32,15 +32,21 @@ struct SampledTerms {
 // same rule as τ₀ (model/holding_torque.h); then Ĝ from Ĝ Ûᵀ Δθ'ᵢ = Ûᵀ Sᵀ (τᵢ − τ₀) (eq. 23).
 // at each pose a velocity ±θ̇ᵢ in the contacts' null space, with the least-norm acceleration
 // that satisfies eq. (6), gives Ĉ Ûᵀθ̇ᵢ = ÛᵀSᵀ(τᵢ − τ₀) − Σ̂⁻¹Ûᵀθ̈ᵢ − Ĝ Ûᵀ Δθ'ᵢ. the ± pairs
-// cancel the even (second-order) terms in both fits.
-SampledTerms FitSampledTerms(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos0,
-                             const Eigen::VectorXd& tau0, const std::vector<int>& contact_bodies,
-                             const ModeBasis& basis, const SamplingOptions& options);
+// cancel the even (second-order) terms in both fits. input_map is Ûᵀ Sᵀ at θ₀ (eq. 18).
+// the pairs are evaluated on the threads of data (derive_workspace.h), each into its own slots,
+// the random numbers drawn first and the fits made after in one order: the result does not
+// depend on the number of threads.
+SampledTerms FitSampledTerms(const mjModel* m, const std::vector<mjData*>& data,
+                             const Eigen::VectorXd& qpos0, const Eigen::VectorXd& tau0,
+                             const std::vector<int>& contact_bodies, const ModeBasis& basis,
+                             const Eigen::MatrixXd& input_map, const SamplingOptions& options);
 
 // eq. (21): Ĝ = −Σ̂⁻¹ Ûᵀ Γ Û
 Eigen::MatrixXd AnalyticG(const Linearization& lin, const ModeBasis& basis);
+Eigen::MatrixXd AnalyticG(const ModeLinearization& lin, const ModeBasis& basis);
 // eq. (22): Ĉ = −Σ̂⁻¹ Ûᵀ Λ Û
 Eigen::MatrixXd AnalyticC(const Linearization& lin, const ModeBasis& basis);
+Eigen::MatrixXd AnalyticC(const ModeLinearization& lin, const ModeBasis& basis);
 
 }  // namespace hbal
 
