@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "model/equality_constraints.h"
 #include "model/error.h"
 
 namespace hbal {
@@ -43,6 +44,21 @@ Eigen::VectorXd ContactJacobianRate(const mjModel* m, const mjData* d,
   return rate;
 }
 
+// the active joint couplings' rows below the contact rows of J_C (and J̇_C θ̇)
+void AppendEqualityRows(const mjModel* m, const Eigen::VectorXd& qpos,
+                        const Eigen::VectorXd& qvel, bool rates, ConstrainedDynamics* dyn) {
+  const EqualityRows rows = ComputeEqualityRows(m, qpos, qvel);
+  if (rows.J.rows() == 0) return;
+  const Eigen::Index contact_rows = dyn->Jc.rows();
+  dyn->Jc.conservativeResize(contact_rows + rows.J.rows(), Eigen::NoChange);
+  dyn->Jc.bottomRows(rows.J.rows()) = rows.J;
+  if (rates) {
+    dyn->Jcdot_qvel.conservativeResize(contact_rows + rows.J.rows());
+    dyn->Jcdot_qvel.tail(rows.J.rows()) = rows.Jdot_qvel;
+  }
+  dyn->equality_rows = static_cast<int>(rows.J.rows());
+}
+
 }  // namespace
 
 Eigen::MatrixXd ContactJacobian(const mjModel* m, const mjData* d,
@@ -79,16 +95,19 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
 
   Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = qpos;
   Eigen::Map<Eigen::VectorXd>(d->qvel, nv) = qvel;
-  if (terms == DynamicsTerms::kEquationOfMotion && m->ntendon == 0) {
+  if (m->ntendon == 0) {
     // the stages of mj_fwdPosition and mj_fwdVelocity that M, h, Sᵀ and J_C come from, in their
-    // order, without collision and constraints (the same numbers, see the tests)
+    // order, without collision and constraints (the same numbers, see the tests): Φ needs only
+    // the position stages
     mj_kinematics(m, d);
     mj_comPos(m, d);
     mj_crb(m, d);
     mj_transmission(m, d);
-    mj_comVel(m, d);
-    mj_passive(m, d);
-    mj_rne(m, d, 0, d->qfrc_bias);
+    if (all) {
+      mj_comVel(m, d);
+      mj_passive(m, d);
+      mj_rne(m, d, 0, d->qfrc_bias);
+    }
   } else {
     mj_fwdPosition(m, d);
     if (all) mj_fwdVelocity(m, d);
@@ -106,13 +125,14 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
   dyn.St = Eigen::Map<const RowMatrix>(d->actuator_moment, nu, nv).transpose();
   dyn.Jc = ContactJacobian(m, d, contact_bodies);
   if (all) dyn.Jcdot_qvel = ContactJacobianRate(m, d, contact_bodies);
+  if (m->neq > 0) AppendEqualityRows(m, qpos, qvel, all, &dyn);
   if (terms == DynamicsTerms::kEquationOfMotion) return dyn;
 
   // eq. (7) with the cholesky factor of M; J_C M⁻¹ J_Cᵀ is factored, never inverted
   Eigen::LLT<Eigen::MatrixXd> m_llt(dyn.M);
   if (m_llt.info() != Eigen::Success) throw Error("dynamics: M is not positive definite");
   Eigen::MatrixXd m_inv = m_llt.solve(Eigen::MatrixXd::Identity(nv, nv));
-  if (contact_bodies.empty()) {
+  if (dyn.Jc.rows() == 0) {
     dyn.Phi = m_inv;
   } else {
     Eigen::MatrixXd x = m_llt.solve(dyn.Jc.transpose());  // M⁻¹ J_Cᵀ
@@ -126,7 +146,7 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
   }
   dyn.Phi = (0.5 * (dyn.Phi + dyn.Phi.transpose())).eval();
   if (all) {
-    if (contact_bodies.empty()) dyn.phi = Eigen::VectorXd::Zero(nv);
+    if (dyn.Jc.rows() == 0) dyn.phi = Eigen::VectorXd::Zero(nv);
     dyn.phi -= dyn.Phi * dyn.h;
   }
   return dyn;

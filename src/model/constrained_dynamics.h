@@ -14,8 +14,11 @@ struct ConstrainedDynamics {
   Eigen::MatrixXd M;           // joint-space inertia, n x n (eq. 4)
   Eigen::VectorXd h;           // c + g = qfrc_bias - qfrc_passive, n (eq. 4)
   Eigen::MatrixXd St;          // S^T from the actuator moments, n x nu (eq. 5)
-  Eigen::MatrixXd Jc;          // contact jacobian, 6 rows per body, m x n (eq. 6)
+  // constraint jacobian, m x n (eq. 6): 6 rows per contact body, then one per active joint
+  // coupling of the model (equality_constraints.h)
+  Eigen::MatrixXd Jc;
   Eigen::VectorXd Jcdot_qvel;  // J̇_C θ̇, m (eq. 6)
+  int equality_rows = 0;       // the joint-coupling rows at the end of Jc
   Eigen::MatrixXd Phi;         // constrained inverse inertia Φ, n x n (eq. 7)
   Eigen::VectorXd phi;         // φ, n (eq. 7)
 
@@ -28,7 +31,8 @@ struct ConstrainedDynamics {
 enum class DynamicsTerms { kPhiOnly, kAll, kEquationOfMotion };
 
 // evaluates eqs. (4)-(7) at (qpos, qvel); each contact body adds 6 world-frame rows at its
-// origin (3 translational, then 3 rotational). uses d as scratch: d's state is overwritten.
+// origin (3 translational, then 3 rotational), each active joint coupling one row. uses d as
+// scratch: d's state is overwritten.
 ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
                                                const Eigen::VectorXd& qpos,
                                                const Eigen::VectorXd& qvel,

@@ -93,12 +93,6 @@ std::string Describe(const PoseSpec& spec) {
   return items.empty() ? "the from pose" : Join(items);
 }
 
-int JointId(const Robot& robot, const std::string& name, const std::string& user) {
-  int joint = mj_name2id(robot.model(), mjOBJ_JOINT, name.c_str());
-  if (joint < 0) throw Error(robot.path() + ": " + user + " needs a joint named '" + name + "'");
-  return joint;
-}
-
 // a world-frame rotation target: rotation · the body's orientation in d
 BodyPose RotatedOrientation(const mjData* d, int body, const Eigen::Vector4d& rotation) {
   BodyPose pose;
@@ -122,6 +116,10 @@ Targets MakeTargets(const Robot& robot, const PoseSpec& spec, const Eigen::Vecto
   const bool bend = spec.knee_bend != 0;
   const bool move = !spec.body_shift.empty();
   const Eigen::Vector4d identity(1, 0, 0, 0);
+  std::vector<int> legs = robot.BodyIds(spec.fixed);
+  for (const BodyShift& body_shift : spec.body_shift) legs.push_back(robot.BodyId(body_shift.body));
+  const RobotRoles roles = FindRobotRoles(m, d, legs, spec.roles, robot.path(), bend);
+  const std::string base = robot.BodyName(roles.base), torso = robot.BodyName(roles.torso);
 
   Targets targets;
   if (shift || pitch || bend || move) {
@@ -130,23 +128,25 @@ Targets MakeTargets(const Robot& robot, const PoseSpec& spec, const Eigen::Vecto
     targets.com = CenterOfMass(d) + spec.com_shift;
     AddGroup(&targets, targets.com_rows == 3 ? "com" : "com x, y", "m", targets.com_rows);
   }
-  if (shift || bend || move) {
-    targets.orientations.push_back(RotatedOrientation(d, robot.BodyId("pelvis"), identity));
-    AddGroup(&targets, "pelvis orientation", "rad", 3);
+  const bool torso_target = shift || pitch || move;
+  if ((shift || bend || move) && !(torso_target && roles.torso == roles.base)) {
+    targets.orientations.push_back(RotatedOrientation(d, roles.base, identity));
+    AddGroup(&targets, base + " orientation", "rad", 3);
   }
-  if (shift || pitch || move) {
-    // about world y: positive tips the chest's z axis toward +x
+  if (torso_target) {
+    // about world y: positive tips the torso's z axis toward +x
     double half = 0.5 * spec.torso_pitch;
     Eigen::Vector4d rotation(std::cos(half), 0, std::sin(half), 0);
-    targets.orientations.push_back(RotatedOrientation(d, robot.BodyId("chest"), rotation));
-    AddGroup(&targets, "chest orientation", "rad", 3);
+    targets.orientations.push_back(RotatedOrientation(d, roles.torso, rotation));
+    AddGroup(&targets, torso + " orientation", "rad", 3);
   }
   if (bend) {
-    for (const char* name : {"left_knee", "right_knee"}) {
-      int joint = JointId(robot, name, "knee_bend");
+    for (size_t i = 0; i < roles.knees.size(); ++i) {
+      const int joint = roles.knees[i];
       targets.joints.push_back(joint);
-      targets.joint_values.push_back(from[m->jnt_qposadr[joint]] + spec.knee_bend);
-      AddGroup(&targets, name, "rad", 1);
+      targets.joint_values.push_back(from[m->jnt_qposadr[joint]] +
+                                     roles.knee_signs[i] * spec.knee_bend);
+      AddGroup(&targets, ObjectName(m, mjOBJ_JOINT, joint, "joint"), "rad", 1);
     }
   }
   for (const BodyShift& body_shift : spec.body_shift) {

@@ -10,6 +10,7 @@
 #include <mujoco/mujoco.h>
 
 #include "model/robot.h"
+#include "model/robot_roles.h"
 
 namespace hbal {
 
@@ -20,24 +21,27 @@ struct BodyShift {
 };
 
 // a generated pose: targets relative to a starting pose, with the contact bodies fixed. a zero
-// entry adds no target. entries combine: the pelvis orientation is held when com_shift,
-// knee_bend or body_shift is set, the chest's when com_shift or body_shift is (it follows
-// torso_pitch when that is set), and with
-// knee_bend the knees set the com height, so com_shift then moves the com in x, y only (its z
-// must be 0). body_shift without knee_bend keeps the com height too.
+// entry adds no target. the bodies and joints they act on are roles (robot_roles.h: the base,
+// the torso, the knees; robot A's pelvis, chest, left_knee and right_knee). entries combine: the
+// base's orientation is held when com_shift, knee_bend or body_shift is set, the torso's when
+// com_shift or body_shift is (it follows torso_pitch when that is set; when the torso is the
+// base, torso_pitch wins), and with knee_bend the knees set the com height, so com_shift then
+// moves the com in x, y only (its z must be 0). body_shift without knee_bend keeps the com
+// height too.
 struct PoseSpec {
   std::string from = "upright";  // keyframe name or "default"; names from_qpos when that is set
   Eigen::VectorXd from_qpos;     // the starting pose itself (another generated pose), if set
-  // m, world frame; the trunk (pelvis and chest) keeps its orientation
+  // m, world frame; the trunk (base and torso) keeps its orientation
   Eigen::Vector3d com_shift = Eigen::Vector3d::Zero();
-  // rad, positive = chest bent forward (about world y, toward +x); the com keeps its x, y
+  // rad, positive = torso bent forward (about world y, toward +x); the com keeps its x, y
   double torso_pitch = 0;
-  // rad added to both knees; the pelvis keeps its orientation, the com keeps its x, y
+  // rad by which every knee bends more; the base keeps its orientation, the com its x, y
   double knee_bend = 0;
   // bodies moved by a world-frame shift with their orientation kept (not also in fixed)
   std::vector<BodyShift> body_shift;
   // bodies that keep their world pose
   std::vector<std::string> fixed = {"left_foot", "right_foot"};
+  RoleNames roles;  // the torso and knees, when the robot's rules do not find them
 };
 
 struct PoseIkResult {

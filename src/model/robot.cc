@@ -67,12 +67,13 @@ Robot Robot::Load(const std::string& mjcf_path) {
   return Robot(MjModelPtr(model), mjcf_path);
 }
 
-Robot Robot::FromXml(const std::string& xml, const std::string& name) {
+Robot Robot::FromXml(const std::string& xml, const std::string& name,
+                     const std::string& vfs_file) {
   InstallMujocoErrorHandler();
   // mujoco 2.2 reads in-memory files through a virtual file system (2 MB: on the heap)
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
-  const char* file = "robot.xml";
+  const char* file = vfs_file.c_str();
   if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(xml.size())) != 0) {
     throw Error(name + ": mujoco could not hold the model text");
   }

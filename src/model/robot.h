@@ -27,8 +27,11 @@ class Robot {
  public:
   // loads an mjcf file; throws Error with mujoco's parser message (file and line)
   static Robot Load(const std::string& mjcf_path);
-  // compiles mjcf text held in memory; `name` stands for the file in errors and path()
-  static Robot FromXml(const std::string& xml, const std::string& name);
+  // compiles mjcf text held in memory; `name` stands for the file in errors and path().
+  // vfs_file: the name mujoco gives the text; relative paths in it (an <include>, meshdir)
+  // resolve against its folder
+  static Robot FromXml(const std::string& xml, const std::string& name,
+                       const std::string& vfs_file = "robot.xml");
 
   const mjModel* model() const { return model_.get(); }
   mjModel* mutable_model() { return model_.get(); }

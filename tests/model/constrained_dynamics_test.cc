@@ -55,16 +55,30 @@ class ConstrainedDynamicsTest : public ::testing::Test {
   VectorXd upright_;
 };
 
-TEST_F(ConstrainedDynamicsTest, EquationOfMotionAloneGivesTheSameNumbers) {
-  // the controller's terms skip mujoco's collision and constraint stages and Φ: M, h, Sᵀ, J_C
-  // and J̇_C θ̇ must be exactly those of the full evaluation
+TEST_F(ConstrainedDynamicsTest, TheStagesUsedGiveMujocosOwnNumbers) {
+  // the dynamics skip mujoco's collision and constraint stages: M, h and Sᵀ must be exactly those
+  // of mj_forward (every stage), and each choice of terms the same numbers as all of them
   std::mt19937 rng(3);
-  MjDataPtr other = robot_.MakeData();
+  const mjModel* m = robot_.model();
+  MjDataPtr other = robot_.MakeData(), reference = robot_.MakeData();
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   for (const VectorXd& qpos : Poses()) {
     const VectorXd qvel = RandomVector(38, 0.5, rng);
+    mju_copy(reference->qpos, qpos.data(), m->nq);
+    mju_copy(reference->qvel, qvel.data(), m->nv);
+    mj_forward(m, reference.get());
+    RowMatrix dense(m->nv, m->nv);
+    mj_fullM(m, dense.data(), reference->qM);
+    const VectorXd h = Eigen::Map<const VectorXd>(reference->qfrc_bias, m->nv) -
+                       Eigen::Map<const VectorXd>(reference->qfrc_passive, m->nv);
+    const MatrixXd st =
+        Eigen::Map<const RowMatrix>(reference->actuator_moment, m->nu, m->nv).transpose();
     const ConstrainedDynamics full = Dynamics(qpos, qvel, both_feet_);
+    EXPECT_TRUE(full.M == MatrixXd(dense));
+    EXPECT_TRUE(full.h == h);
+    EXPECT_TRUE(full.St == st);
     const ConstrainedDynamics eom =
-        ComputeConstrainedDynamics(robot_.model(), other.get(), qpos, qvel, both_feet_,
+        ComputeConstrainedDynamics(m, other.get(), qpos, qvel, both_feet_,
                                    DynamicsTerms::kEquationOfMotion);
     EXPECT_TRUE(eom.M == full.M);
     EXPECT_TRUE(eom.h == full.h);
@@ -72,6 +86,9 @@ TEST_F(ConstrainedDynamicsTest, EquationOfMotionAloneGivesTheSameNumbers) {
     EXPECT_TRUE(eom.Jc == full.Jc);
     EXPECT_TRUE(eom.Jcdot_qvel == full.Jcdot_qvel);
     EXPECT_EQ(eom.Phi.size(), 0);
+    const ConstrainedDynamics phi_only = ComputeConstrainedDynamics(
+        m, other.get(), qpos, qvel, both_feet_, DynamicsTerms::kPhiOnly);
+    EXPECT_TRUE(phi_only.Phi == full.Phi);
   }
 }
 

@@ -1,0 +1,71 @@
+#include "model/floor.h"
+
+#include <filesystem>
+#include <fstream>
+#include <utility>
+
+#include "model/error.h"
+
+namespace hbal {
+namespace {
+
+// the characters xml does not take as they are in an attribute value
+std::string XmlEscape(const std::string& text) {
+  std::string escaped;
+  for (char c : text) {
+    switch (c) {
+      case '&': escaped += "&amp;"; break;
+      case '<': escaped += "&lt;"; break;
+      case '>': escaped += "&gt;"; break;
+      case '"': escaped += "&quot;"; break;
+      case '\'': escaped += "&apos;"; break;
+      default: escaped += c;
+    }
+  }
+  return escaped;
+}
+
+}  // namespace
+
+bool HasFloor(const mjModel* m) {
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != 0 || m->geom_type[g] != mjGEOM_PLANE) continue;
+    if (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0) continue;
+    mjtNum mat[9];
+    mju_quat2Mat(mat, m->geom_quat + 4 * g);
+    if (mat[8] > 1 - 1e-9) return true;
+  }
+  return false;
+}
+
+std::string FloorWrapperXml(const std::string& robot_file_name) {
+  return "<mujoco model=\"floor added by hbal\">\n"
+         "  <include file=\"" + XmlEscape(robot_file_name) + "\"/>\n"
+         "  <worldbody>\n"
+         "    <geom name=\"" + std::string(kAddedFloorName) +
+         "\" type=\"plane\" size=\"0 0 1\" rgba=\"0.5 0.5 0.5 1\"/>\n"
+         "  </worldbody>\n"
+         "</mujoco>\n";
+}
+
+LoadedRobot LoadRobotWithFloor(const std::string& mjcf_path, FloorMode mode) {
+  Robot robot = Robot::Load(mjcf_path);
+  if (mode == FloorMode::kNone || HasFloor(robot.model())) return {std::move(robot), false};
+  const std::filesystem::path path = std::filesystem::absolute(mjcf_path).lexically_normal();
+  // in the robot's folder, under a name no file there has
+  std::filesystem::path wrapper = path.parent_path() / "hbal_floor_wrapper.xml";
+  for (int i = 1; std::filesystem::exists(wrapper); ++i) {
+    wrapper = path.parent_path() / ("hbal_floor_wrapper_" + std::to_string(i) + ".xml");
+  }
+  // mujoco 2.2 holds virtual file names of up to 1000 characters
+  if (wrapper.string().size() >= mjMAXVFSNAME) {
+    throw Error(mjcf_path + ": the folder's path is too long (" +
+                std::to_string(wrapper.string().size()) + " characters) to add a floor; add a "
+                "plane geom to the model, or set floor: none");
+  }
+  Robot wrapped = Robot::FromXml(FloorWrapperXml(path.filename().string()), mjcf_path,
+                                 wrapper.string());
+  return {std::move(wrapped), true};
+}
+
+}  // namespace hbal
