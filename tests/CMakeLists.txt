@@ -16,21 +16,24 @@ foreach(source ${test_sources})
 endforeach()
 
 # the command line: outputs and one-line errors
-foreach(script info bad_input derive run safe_runs study readme test_robots)
+foreach(script info bad_input derive run safe_runs study readme test_robots own_robot)
   add_test(NAME cli.${script}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}_test.sh $<TARGET_FILE:hbal>
                    ${HBAL_SOURCE_DIR})
 endforeach()
 
 # every scenario is a test: hbal check runs it and exits non-zero if an expectation fails.
-# scenarios/paper/ (the paper-class robot) are scenario.paper.NAME
+# scenarios/paper/ (the paper-class robot) are scenario.paper.NAME, scenarios/mujoco_humanoid/
+# (MuJoCo's humanoid) scenario.mujoco_humanoid.NAME
 file(GLOB scenario_files CONFIGURE_DEPENDS ${HBAL_SOURCE_DIR}/scenarios/*.yaml
-     ${HBAL_SOURCE_DIR}/scenarios/paper/*.yaml)
+     ${HBAL_SOURCE_DIR}/scenarios/paper/*.yaml ${HBAL_SOURCE_DIR}/scenarios/mujoco_humanoid/*.yaml)
 foreach(file ${scenario_files})
   get_filename_component(name ${file} NAME_WE)
   get_filename_component(folder ${file} DIRECTORY)
   if(folder MATCHES "/paper$")
     set(name paper.${name})
+  elseif(folder MATCHES "/mujoco_humanoid$")
+    set(name mujoco_humanoid.${name})
   endif()
   add_test(NAME scenario.${name}
            COMMAND $<TARGET_FILE:hbal> check ${file} --out-root ${CMAKE_BINARY_DIR}/scenario_runs)

@@ -10,7 +10,9 @@
 
 #include "cli/names.h"
 #include "cli/pose_options.h"
+#include "model/equality_constraints.h"
 #include "model/error.h"
+#include "model/floor.h"
 #include "model/robot.h"
 #include "model/utf8.h"
 #include "reduction/model_io.h"
@@ -32,6 +34,7 @@ struct DeriveArgs {
   double magnitude = SamplingOptions().magnitude;
   std::string seed = std::to_string(SamplingOptions().seed);  // checked by ParseSeed
   std::string output;
+  std::string floor = "auto";
 };
 
 // a sampling seed: digits only, within uint64 (CLI11 would wrap -1 and clamp 1e30)
@@ -54,7 +57,11 @@ void RunDerive(const DeriveArgs& args) {
   }
   // MODEL.json holds the path: json is utf-8
   if (!IsValidUtf8(args.mjcf)) throw Error(args.mjcf + ": the path is not valid UTF-8");
-  Robot robot = Robot::Load(args.mjcf);
+  LoadedRobot loaded = LoadRobotWithFloor(
+      args.mjcf, args.floor == "none" ? FloorMode::kNone : FloorMode::kAuto);
+  const Robot& robot = loaded.robot;
+  if (loaded.floor_added) std::printf("floor added: %s has none\n", args.mjcf.c_str());
+  CheckEqualityConstraints(robot.model(), robot.path());
   DeriveOptions options;
   options.contacts = SplitNames(args.contacts);
   Eigen::VectorXd qpos0 = ResolvePoseOptions(robot, args.pose, options.contacts);
@@ -94,6 +101,9 @@ void AddDeriveCommand(CLI::App& app) {
   derive->add_option("--magnitude", args->magnitude, "sample standard deviation (rad or m)");
   derive->add_option("--seed", args->seed, "sampling seed (>= 0)");
   derive->add_option("-o,--output", args->output, "MODEL.json to write")->required();
+  derive->add_option("--floor", args->floor,
+                     "auto: add a floor when the model has none (default); none: never")
+      ->check(CLI::IsMember({"auto", "none"}));
   derive->callback([args, samples] {
     args->samples_given = samples->count() > 0;
     RunDerive(*args);

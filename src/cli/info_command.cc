@@ -7,12 +7,18 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/names.h"
 #include "cli/pose_options.h"
 #include "model/constrained_dynamics.h"
+#include "model/equality_constraints.h"
 #include "model/error.h"
+#include "model/floor.h"
 #include "model/holding_torque.h"
+#include "model/output_file.h"
 #include "model/robot.h"
+#include "model/robot_roles.h"
 #include "model/support_polygon.h"
 #include "model/tip_bound.h"
 
@@ -27,6 +33,8 @@ struct InfoOptions {
   std::vector<double> push_point;      // body frame; empty: the body's com
   std::vector<double> push_direction = {1, 0};
   double push_duration = 0.1;
+  std::string floor = "auto";
+  std::string save_pose;  // write the pose's qpos here (json)
 };
 
 // how far the pose is from tipping over its soles, and (with a push body) the ankle-strategy
@@ -73,18 +81,34 @@ std::string FormatNumber(double value) {
   return text;
 }
 
-void RunInfo(const InfoOptions& options) {
-  if (!(options.push_duration > 0) || !std::isfinite(options.push_duration)) {
-    throw Error("info: --push-duration must be a positive number of seconds, not " +
-                FormatNumber(options.push_duration));
+// the roles of the pose generators (robot_roles.h), with what found them
+void PrintRoles(const Robot& robot, const std::vector<int>& legs, const PoseOptions& pose) {
+  const mjModel* m = robot.model();
+  mjData* d = robot.data();
+  bool free_joint = false;
+  for (int j = 0; j < m->njnt; ++j) free_joint |= m->jnt_type[j] == mjJNT_FREE;
+  if (!free_joint && legs.empty()) {
+    std::printf("base none (no free joint: a fixed-base model)\n");
+    return;
   }
-  if (options.contacts.empty()) {
-    if (!options.push_body.empty()) throw Error("info: --push needs --contacts");
-    if (options.pose.HasIkTarget()) {
-      throw Error("info: a pose ik target needs --contacts, the bodies it keeps fixed");
-    }
+  mju_copy(d->qpos, m->qpos0, m->nq);
+  mj_kinematics(m, d);
+  RoleNames names{pose.torso, pose.knees};
+  const RobotRoles roles = FindRobotRoles(m, d, legs, names, robot.path(), !legs.empty());
+  std::printf("base %s\n", robot.BodyName(roles.base).c_str());
+  std::printf("torso %s%s\n", robot.BodyName(roles.torso).c_str(),
+              pose.torso.empty() ? "" : " (--torso)");
+  if (legs.empty()) return;
+  std::printf("knees");
+  for (size_t i = 0; i < roles.knees.size(); ++i) {
+    std::printf(" %s(%+g)", ObjectName(m, mjOBJ_JOINT, roles.knees[i], "joint").c_str(),
+                roles.knee_signs[i]);
   }
-  Robot robot = Robot::Load(options.mjcf);
+  std::printf("%s\n", pose.knees.empty() ? "" : " (--knees)");
+}
+
+// the model's sizes, bodies and keyframes: what any mjcf has
+void PrintModel(const InfoOptions& options, const Robot& robot, bool floor_added) {
   const mjModel* m = robot.model();
   std::printf("mjcf %s\n", options.mjcf.c_str());
   std::printf("nq %d\nnv %d\nnu %d\n", m->nq, m->nv, m->nu);
@@ -95,15 +119,26 @@ void RunInfo(const InfoOptions& options) {
   std::printf("keyframes:");
   for (const std::string& name : robot.KeyframeNames()) std::printf(" %s", name.c_str());
   std::printf("\n");
-  if (options.contacts.empty()) return;
+  std::printf("floor %s\n", floor_added ? "added (the model has none; --floor none to refuse)"
+                                        : HasFloor(m) ? "the model's" : "none");
+  std::printf("equality_constraints %d active\n", ActiveEqualityCount(m));
+}
 
-  std::vector<std::string> contacts = SplitNames(options.contacts);
-  std::vector<int> bodies = robot.BodyIds(contacts);
+// the pose, its constraints, rank, τ₀ and margins
+void PrintPose(const InfoOptions& options, const Robot& robot, const std::vector<int>& bodies,
+               const std::vector<std::string>& contacts) {
+  const mjModel* m = robot.model();
   Eigen::VectorXd qpos = ResolvePoseOptions(robot, options.pose, contacts);
+  std::printf("pose %s\n", PoseLabel(options.pose).c_str());
+  if (!options.save_pose.empty()) {
+    nlohmann::json array = nlohmann::json::array();
+    for (int i = 0; i < qpos.size(); ++i) array.push_back(qpos[i]);
+    WriteFileAtomically(options.save_pose, array.dump() + "\n");
+    std::printf("pose_saved %s\n", options.save_pose.c_str());
+  }
   CheckPoseContacts(robot, qpos, bodies, options.pose);
   ConstrainedDynamics dyn = ComputeConstrainedDynamics(
       m, robot.data(), qpos, Eigen::VectorXd::Zero(m->nv), bodies, DynamicsTerms::kPhiOnly);
-  std::printf("pose %s\n", PoseLabel(options.pose).c_str());
   std::printf("contacts %s\n", options.contacts.c_str());
   std::printf("constraints %d\n", static_cast<int>(dyn.Jc.rows()));
   std::printf("rank %d\n", SymmetricRank(dyn.Phi));
@@ -113,6 +148,35 @@ void RunInfo(const InfoOptions& options) {
   std::printf("tau0_min_corner_fz %.3f\n", hold.min_normal_force);
   std::printf("tau0_floor_can_hold %s\n", hold.FloorCanHold() ? "yes" : "no");
   PrintMargins(options, robot, qpos, bodies);
+}
+
+// prints what it can in order; the first step that fails ends it with its error, which says
+// what to add (a sole, a floor, a pose)
+void RunInfo(const InfoOptions& options) {
+  if (!(options.push_duration > 0) || !std::isfinite(options.push_duration)) {
+    throw Error("info: --push-duration must be a positive number of seconds, not " +
+                FormatNumber(options.push_duration));
+  }
+  if (options.contacts.empty()) {
+    if (!options.push_body.empty()) throw Error("info: --push needs --contacts");
+    if (options.pose.HasIkTarget() || options.pose.IsStand()) {
+      throw Error("info: a pose ik target needs --contacts, the bodies it keeps fixed");
+    }
+  }
+  if (options.floor != "auto" && options.floor != "none") {
+    throw Error("info: --floor must be auto or none, not '" + options.floor + "'");
+  }
+  LoadedRobot loaded = LoadRobotWithFloor(
+      options.mjcf, options.floor == "auto" ? FloorMode::kAuto : FloorMode::kNone);
+  const Robot& robot = loaded.robot;
+  PrintModel(options, robot, loaded.floor_added);
+  std::fflush(stdout);
+  const std::vector<std::string> contacts = SplitNames(options.contacts);
+  const std::vector<int> bodies = robot.BodyIds(contacts);
+  PrintRoles(robot, bodies, options.pose);
+  CheckEqualityConstraints(robot.model(), robot.path());
+  if (options.contacts.empty()) return;
+  PrintPose(options, robot, bodies, contacts);
 }
 
 }  // namespace
@@ -134,6 +198,10 @@ void AddInfoCommand(CLI::App& app) {
       ->delimiter(',')
       ->expected(2);
   info->add_option("--push-duration", options->push_duration, "how long the push lasts (s)");
+  info->add_option("--floor", options->floor,
+                   "auto: add a floor when the model has none (default); none: never");
+  info->add_option("--save-pose", options->save_pose,
+                   "write the pose (--pose, generated or not) as a json qpos file");
   info->callback([options] { RunInfo(*options); });
 }
 

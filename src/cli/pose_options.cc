@@ -10,12 +10,15 @@
 #include "model/error.h"
 #include "model/floor_contact.h"
 #include "model/pose_ik.h"
+#include "model/stand_pose.h"
 
 namespace hbal {
 
 void AddPoseOptions(CLI::App* command, PoseOptions* options) {
-  auto* pose = command->add_option("--pose", options->pose,
-                                   "keyframe name, or 'default' for qpos0");
+  auto* pose = command->add_option(
+      "--pose", options->pose,
+      "keyframe name, 'default' for qpos0, or 'stand': soles flat on the floor, knees bent by "
+      "--knee-bend (default 0.3 rad), com over the support polygon");
   command->add_option("--qpos-file", options->qpos_file, "JSON array of nq numbers: the pose")
       ->excludes(pose);
   command->add_option("--com-shift", options->com_shift,
@@ -25,8 +28,19 @@ void AddPoseOptions(CLI::App* command, PoseOptions* options) {
   command->add_option("--torso-pitch", options->torso_pitch,
                       "generate the pose: the chest bent forward by this angle (rad), com held");
   command->add_option("--knee-bend", options->knee_bend,
-                      "generate the pose: both knees bent by this angle more (rad), com held");
+                      "generate the pose: both knees bent by this angle more (rad), com held; "
+                      "with --pose stand, the stand's knee bend")
+      ->each([options](const std::string&) { options->knee_bend_given = true; });
+  command->add_option("--torso", options->torso,
+                      "the body --torso-pitch bends and a com shift holds upright (default: the "
+                      "heaviest body of the base and its children that lead to no contact)");
+  command->add_option("--knees", options->knees,
+                      "the hinges --knee-bend bends, comma-separated (default: per contact body, "
+                      "the nearest lateral hinge above it)")
+      ->delimiter(',');
 }
+
+bool PoseOptions::IsStand() const { return qpos_file.empty() && pose == kStandPoseName; }
 
 std::string PoseLabel(const PoseOptions& options) {
   std::string label = options.qpos_file.empty() ? options.pose : options.qpos_file;
@@ -40,7 +54,7 @@ std::string PoseLabel(const PoseOptions& options) {
     std::snprintf(text, sizeof(text), " torso_pitch %g", options.torso_pitch);
     label += text;
   }
-  if (options.knee_bend != 0) {
+  if (options.knee_bend != 0 || (options.IsStand() && options.knee_bend_given)) {
     std::snprintf(text, sizeof(text), " knee_bend %g", options.knee_bend);
     label += text;
   }
@@ -93,14 +107,25 @@ void CheckPoseContacts(const Robot& robot, const Eigen::VectorXd& qpos,
   try {
     CheckContactsOnFloor(robot.model(), scratch.get(), qpos, bodies);
   } catch (const Error& e) {
-    throw Error("--contacts at pose " + PoseLabel(options) + ": " + e.what());
+    // a generated stand pose already stands: no hint to try it
+    throw Error("--contacts at pose " + PoseLabel(options) + ": " + e.what() +
+                (options.IsStand() ? "" : "; --pose stand builds a pose standing on them"));
   }
 }
 
 Eigen::VectorXd ResolvePoseOptions(const Robot& robot, const PoseOptions& options,
                                    const std::vector<std::string>& contacts) {
-  Eigen::VectorXd qpos = options.qpos_file.empty() ? robot.PoseQpos(options.pose)
-                                                   : ReadQposFile(options.qpos_file, robot.nq());
+  Eigen::VectorXd qpos;
+  if (options.IsStand()) {
+    StandOptions stand;
+    if (options.knee_bend_given) stand.knee_bend = options.knee_bend;
+    stand.roles.torso = options.torso;
+    stand.roles.knees = options.knees;
+    qpos = FindStandPose(robot, robot.BodyIds(contacts), stand).qpos;
+  } else {
+    qpos = options.qpos_file.empty() ? robot.PoseQpos(options.pose)
+                                     : ReadQposFile(options.qpos_file, robot.nq());
+  }
   if (!options.HasIkTarget()) return qpos;
   if (!options.qpos_file.empty()) throw Error("--qpos-file cannot take a pose ik target");
   if (!std::isfinite(options.torso_pitch) || !std::isfinite(options.knee_bend)) {
@@ -108,6 +133,7 @@ Eigen::VectorXd ResolvePoseOptions(const Robot& robot, const PoseOptions& option
   }
   PoseSpec spec;
   spec.from = options.pose;
+  if (options.IsStand()) spec.from_qpos = qpos;
   if (!options.com_shift.empty()) {
     if (options.com_shift.size() != 3) throw Error("--com-shift needs three numbers, x,y,z");
     spec.com_shift =
@@ -115,8 +141,10 @@ Eigen::VectorXd ResolvePoseOptions(const Robot& robot, const PoseOptions& option
     if (!spec.com_shift.allFinite()) throw Error("--com-shift must be three finite numbers");
   }
   spec.torso_pitch = options.torso_pitch;
-  spec.knee_bend = options.knee_bend;
+  spec.knee_bend = options.IsStand() ? 0 : options.knee_bend;
   spec.fixed = contacts;
+  spec.roles.torso = options.torso;
+  spec.roles.knees = options.knees;
   return SolvePoseIk(robot, spec).qpos;
 }
 

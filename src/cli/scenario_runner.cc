@@ -99,8 +99,8 @@ void PlotModels(const Scenario& scenario, const RunResult& result, const std::st
     titles.push_back("P" + std::to_string(i + 1) + ": " + scenario.controllers[i].name);
   }
   try {
-    RenderModelsFigure(LoadScenarioRobot(scenario), result.models, titles, out + "/models.png",
-                       log);
+    RenderModelsFigure(LoadScenarioRobot(scenario).robot, result.models, titles,
+                       out + "/models.png", log);
   } catch (const Error& e) {
     std::fprintf(stderr, "hbal: warning: models.png failed: %s, see %s/plot.log\n", e.what(),
                  out.c_str());
@@ -123,6 +123,12 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   // a generated robot is kept beside its run: hbal info, derive and a renderer can open it
   if (!scenario.robot_xml.empty()) WriteFileAtomically(folder.File("robot.xml"), scenario.robot_xml);
 
+  // a robot without a floor gets one (robot: {floor: auto}, the default): say so
+  if (scenario.robot_xml.empty() && scenario.floor == FloorMode::kAuto &&
+      LoadScenarioRobot(scenario).floor_added) {
+    std::printf("%s: floor added: %s has no floor (robot: {floor: none} refuses one)\n",
+                scenario.name.c_str(), scenario.robot.c_str());
+  }
   RunCallbacks callbacks;
   // trajectory.csv streams to its temporary as the run goes: memory bounded in duration
   std::unique_ptr<TrajectoryCsvWriter> trajectory;
@@ -140,7 +146,7 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   std::unique_ptr<Robot> render_robot;
   std::unique_ptr<ScenarioRecorder> recorder;
   if (request.render) {
-    render_robot = std::make_unique<Robot>(LoadScenarioRobot(scenario));
+    render_robot = std::make_unique<Robot>(LoadScenarioRobot(scenario).robot);
     recorder = std::make_unique<ScenarioRecorder>(
         render_robot->model(), scenario.render, outcome.out,
         render_robot->model()->opt.timestep,

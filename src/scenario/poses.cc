@@ -3,14 +3,25 @@
 #include <algorithm>
 
 #include "model/pose_ik.h"
+#include "model/stand_pose.h"
 
 namespace hbal {
 
 Eigen::VectorXd ResolvePose(const Robot& robot, const PoseRef& pose,
                             const std::vector<std::string>& contacts,
-                            const std::vector<std::pair<std::string, Eigen::VectorXd>>& earlier) {
-  if (!pose.generated) return robot.PoseQpos(pose.keyframe);
+                            const std::vector<std::pair<std::string, Eigen::VectorXd>>& earlier,
+                            const RoleNames& roles) {
+  const std::string& from = pose.generated ? pose.spec.from : pose.keyframe;
+  Eigen::VectorXd start;
+  if (from == kStandPoseName) {
+    StandOptions stand;
+    stand.roles = roles;
+    start = FindStandPose(robot, robot.BodyIds(contacts), stand).qpos;
+  }
+  if (!pose.generated) return start.size() ? start : robot.PoseQpos(pose.keyframe);
   PoseSpec spec = pose.spec;
+  spec.roles = roles;
+  if (start.size()) spec.from_qpos = start;
   for (const auto& [name, qpos] : earlier) {
     if (name == spec.from) spec.from_qpos = qpos;
   }

@@ -10,16 +10,19 @@
 #include <Eigen/Core>
 
 #include "model/robot.h"
+#include "model/robot_roles.h"
 #include "scenario/scenario.h"
 
 namespace hbal {
 
-// a keyframe, or a pose generated with the contacts fixed, from a keyframe or from the nominal
-// pose of an earlier controller (`earlier`: their names and poses). a contact body the spec
-// shifts is not fixed: it is placed
+// a keyframe, the stand pose ("stand": model/stand_pose.h, on the contacts), or a pose
+// generated with the contacts fixed, from one of those or from the nominal pose of an earlier
+// controller (`earlier`: their names and poses). a contact body the spec shifts is not fixed:
+// it is placed. roles: the robot's torso and knees where its rules do not find them
 Eigen::VectorXd ResolvePose(const Robot& robot, const PoseRef& pose,
                             const std::vector<std::string>& contacts,
-                            const std::vector<std::pair<std::string, Eigen::VectorXd>>& earlier);
+                            const std::vector<std::pair<std::string, Eigen::VectorXd>>& earlier,
+                            const RoleNames& roles = {});
 
 }  // namespace hbal
 

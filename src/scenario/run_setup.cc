@@ -3,15 +3,21 @@
 #include <algorithm>
 
 #include "control/qp_backends.h"
+#include "model/equality_constraints.h"
 #include "model/error.h"
+#include "model/floor.h"
 #include "model/floor_contact.h"
 #include "scenario/poses.h"
 
 namespace hbal {
-Robot LoadScenarioRobot(const Scenario& scenario) {
+LoadedRobot LoadScenarioRobot(const Scenario& scenario) {
   try {
-    if (!scenario.robot_xml.empty()) return Robot::FromXml(scenario.robot_xml, scenario.robot);
-    return Robot::Load(scenario.robot);
+    LoadedRobot loaded =
+        scenario.robot_xml.empty()
+            ? LoadRobotWithFloor(scenario.robot, scenario.floor)
+            : LoadedRobot{Robot::FromXml(scenario.robot_xml, scenario.robot), false};
+    CheckEqualityConstraints(loaded.robot.model(), scenario.robot);
+    return loaded;
   } catch (const Error& e) {
     throw Error(scenario.path + ": robot: " + e.what());
   }
@@ -41,7 +47,8 @@ void BuildControllers(const Scenario& scenario, RunSetup* setup) {
       options.order = spec.order;
       options.method = spec.method == "analytic" ? TermsMethod::kAnalytic : TermsMethod::kSampled;
       options.sampling = spec.sampling;
-      Eigen::VectorXd nominal = ResolvePose(robot, spec.nominal_pose, spec.contacts, poses);
+      Eigen::VectorXd nominal = ResolvePose(robot, spec.nominal_pose, spec.contacts, poses,
+                                            scenario.roles);
       setup->models.push_back(DeriveReducedModel(robot, nominal, options));
       poses.emplace_back(spec.name, nominal);
       setup->controllers.emplace_back(robot, setup->models.back(), spec.parameters,
@@ -100,7 +107,8 @@ void ResolveBodies(const Scenario& scenario, RunSetup* setup) {
 void CheckFirstContactsOnFloor(const Scenario& scenario, const RunSetup& setup) {
   Eigen::VectorXd initial;
   try {
-    initial = ResolvePose(setup.robot, scenario.initial_pose, scenario.controllers[0].contacts, {});
+    initial = ResolvePose(setup.robot, scenario.initial_pose, scenario.controllers[0].contacts, {},
+                          scenario.roles);
   } catch (const Error& e) {
     FailAt(scenario, std::max(1, scenario.initial_pose.line),
            std::string("initial_pose: ") + e.what());
@@ -124,7 +132,9 @@ std::unique_ptr<QpSolver> MakeSolver(const std::string& name) { return MakeQpSol
 
 RunSetup BuildRunSetup(const Scenario& scenario) {
   InstallMujocoErrorHandler();
-  RunSetup setup(LoadScenarioRobot(scenario));
+  LoadedRobot loaded = LoadScenarioRobot(scenario);
+  RunSetup setup(std::move(loaded.robot));
+  setup.floor_added = loaded.floor_added;
   const mjModel* m = setup.robot.model();
   if (m->njnt == 0 || m->jnt_type[0] != mjJNT_FREE) {
     throw Error(scenario.robot + ": the robot needs a free joint as its first joint");

@@ -12,6 +12,7 @@
 
 #include "control/balance_controller.h"
 #include "control/qp.h"
+#include "model/floor.h"
 #include "model/robot.h"
 #include "reduction/reduced_model.h"
 #include "scenario/controller_sequence.h"
@@ -23,6 +24,7 @@ struct RunSetup {
   explicit RunSetup(Robot loaded) : robot(std::move(loaded)) {}
 
   Robot robot;
+  bool floor_added = false;                    // the model had none (model/floor.h)
   int root_body = -1;                          // the free joint's body
   std::vector<ReducedModel> models;            // one per controller, in order
   std::vector<BalanceController> controllers;  // on those models
@@ -40,7 +42,7 @@ struct RunSetup {
 RunSetup BuildRunSetup(const Scenario& scenario);
 
 // the scenario's robot: its mjcf file, or the generated text; errors name the scenario
-Robot LoadScenarioRobot(const Scenario& scenario);
+LoadedRobot LoadScenarioRobot(const Scenario& scenario);
 
 // a torque optimisation backend by name (control/qp_backends.h: the registered ones)
 std::unique_ptr<QpSolver> MakeSolver(const std::string& name);

@@ -12,8 +12,10 @@
 #include <Eigen/Core>
 
 #include "control/control_defaults.h"
+#include "model/floor.h"
 #include "model/humanoid_design.h"
 #include "model/pose_ik.h"
+#include "model/robot_roles.h"
 #include "reduction/sampled_terms.h"
 
 namespace hbal {
@@ -138,6 +140,10 @@ struct Scenario {
   // robot: {generate: ...}: the design and its mjcf text (else empty)
   std::optional<HumanoidDesign> robot_design;
   std::string robot_xml;
+  // robot: {file: ..., floor: auto | none, torso: BODY, knees: [JOINT, ...]}: a floor added when
+  // the model has none (model/floor.h), and the roles its rules would not find
+  FloorMode floor = FloorMode::kAuto;
+  RoleNames roles;
   double duration = 3.0;
   PoseRef initial_pose;  // generated poses fix the first controller's contacts
   std::vector<ControllerSpec> controllers;

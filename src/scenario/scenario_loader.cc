@@ -493,17 +493,38 @@ std::string Seconds(double seconds) {
 
 // robot: an mjcf file (relative to the scenario's folder), or {generate: {KEY: VALUE}}, the
 // project's humanoid for a design (model/humanoid_design.h), built here once
+// a robot file's path, resolved against the scenario's folder
+std::string RobotPath(const std::string& file, const std::string& path) {
+  std::filesystem::path robot_path(file);
+  if (robot_path.is_relative()) robot_path = std::filesystem::path(path).parent_path() / robot_path;
+  return robot_path.lexically_normal().string();
+}
+
 void ReadRobot(const YAML::Node& robot, const std::string& path, Scenario* scenario) {
   if (robot.IsScalar()) {
-    std::filesystem::path robot_path(robot.as<std::string>());
-    if (robot_path.is_relative()) {
-      robot_path = std::filesystem::path(path).parent_path() / robot_path;
-    }
-    scenario->robot = robot_path.lexically_normal().string();
+    scenario->robot = RobotPath(robot.as<std::string>(), path);
     return;
   }
-  MapReader r(robot, path, "'robot' (a file name or {generate: {...}})");
-  YAML::Node generate = r.Required("generate");
+  MapReader r(robot, path,
+              "'robot' (a file name, {file: ..., floor:, torso:, knees:} or {generate: {...}})");
+  r.ReadString("torso", &scenario->roles.torso);
+  if (r.Has("knees")) scenario->roles.knees = r.Strings(r.Get("knees"), "knees");
+  if (r.Has("floor")) {
+    const YAML::Node floor = r.Get("floor");
+    const std::string mode = floor.IsScalar() ? floor.as<std::string>() : "";
+    if (mode != "auto" && mode != "none") r.Fail(floor, "'floor' must be auto or none");
+    scenario->floor = mode == "auto" ? FloorMode::kAuto : FloorMode::kNone;
+  }
+  if (r.Has("file")) {
+    if (r.Has("generate")) r.Fail(robot, "'robot' takes 'file' or 'generate', not both");
+    const YAML::Node file = r.Get("file");
+    if (!file.IsScalar() || file.as<std::string>().empty()) r.Fail(file, "'file' must be a path");
+    r.RejectUnknownKeys();
+    scenario->robot = RobotPath(file.as<std::string>(), path);
+    return;
+  }
+  if (!r.Has("generate")) r.Fail(robot, "'robot' needs 'file' or 'generate'");
+  YAML::Node generate = r.Get("generate");
   r.RejectUnknownKeys();
   HumanoidDesign design;
   if (!generate.IsNull()) {

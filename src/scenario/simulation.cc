@@ -46,7 +46,8 @@ double JointErrorSquared(const mjModel* m, const Eigen::VectorXd& qpos0, const m
 // the initial state: the scenario's pose at rest
 Eigen::VectorXd InitialPose(const Scenario& scenario, const Robot& robot) {
   try {
-    return ResolvePose(robot, scenario.initial_pose, scenario.controllers[0].contacts, {});
+    return ResolvePose(robot, scenario.initial_pose, scenario.controllers[0].contacts, {},
+                       scenario.roles);
   } catch (const Error& e) {
     FailAt(scenario, std::max(1, scenario.initial_pose.line),
            std::string("initial_pose: ") + e.what());
