@@ -94,15 +94,23 @@ void PrintRoles(const Robot& robot, const std::vector<int>& legs, const PoseOpti
   mju_copy(d->qpos, m->qpos0, m->nq);
   mj_kinematics(m, d);
   RoleNames names{pose.torso, pose.knees};
-  const RobotRoles roles = FindRobotRoles(m, d, legs, names, robot.path(), !legs.empty());
+  const RobotRoles roles = FindRobotRoles(m, d, legs, names, robot.path(), false);
   std::printf("base %s\n", robot.BodyName(roles.base).c_str());
   std::printf("torso %s%s\n", robot.BodyName(roles.torso).c_str(),
               pose.torso.empty() ? "" : " (--torso)");
   if (legs.empty()) return;
+  // the knees matter only to --knee-bend: a robot without them is still described
+  RobotRoles legged;
+  try {
+    legged = FindRobotRoles(m, d, legs, names, robot.path(), true);
+  } catch (const Error& e) {
+    std::printf("knees none (%s)\n", e.what());
+    return;
+  }
   std::printf("knees");
-  for (size_t i = 0; i < roles.knees.size(); ++i) {
-    std::printf(" %s(%+g)", ObjectName(m, mjOBJ_JOINT, roles.knees[i], "joint").c_str(),
-                roles.knee_signs[i]);
+  for (size_t i = 0; i < legged.knees.size(); ++i) {
+    std::printf(" %s(%+g)", ObjectName(m, mjOBJ_JOINT, legged.knees[i], "joint").c_str(),
+                legged.knee_signs[i]);
   }
   std::printf("%s\n", pose.knees.empty() ? "" : " (--knees)");
 }

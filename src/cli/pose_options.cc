@@ -115,8 +115,10 @@ void CheckPoseContacts(const Robot& robot, const Eigen::VectorXd& qpos,
 
 Eigen::VectorXd ResolvePoseOptions(const Robot& robot, const PoseOptions& options,
                                    const std::vector<std::string>& contacts) {
+  // a keyframe named stand is the model's own: it wins over the generated pose
+  const bool stand = options.IsStand() && mj_name2id(robot.model(), mjOBJ_KEY, kStandPoseName) < 0;
   Eigen::VectorXd qpos;
-  if (options.IsStand()) {
+  if (stand) {
     StandOptions stand;
     if (options.knee_bend_given) stand.knee_bend = options.knee_bend;
     stand.roles.torso = options.torso;
@@ -126,14 +128,15 @@ Eigen::VectorXd ResolvePoseOptions(const Robot& robot, const PoseOptions& option
     qpos = options.qpos_file.empty() ? robot.PoseQpos(options.pose)
                                      : ReadQposFile(options.qpos_file, robot.nq());
   }
-  if (!options.HasIkTarget()) return qpos;
+  const bool knee_target = options.knee_bend != 0 && !stand;
+  if (options.com_shift.empty() && options.torso_pitch == 0 && !knee_target) return qpos;
   if (!options.qpos_file.empty()) throw Error("--qpos-file cannot take a pose ik target");
   if (!std::isfinite(options.torso_pitch) || !std::isfinite(options.knee_bend)) {
     throw Error("--torso-pitch and --knee-bend must be finite");
   }
   PoseSpec spec;
   spec.from = options.pose;
-  if (options.IsStand()) spec.from_qpos = qpos;
+  if (stand) spec.from_qpos = qpos;
   if (!options.com_shift.empty()) {
     if (options.com_shift.size() != 3) throw Error("--com-shift needs three numbers, x,y,z");
     spec.com_shift =
@@ -141,7 +144,7 @@ Eigen::VectorXd ResolvePoseOptions(const Robot& robot, const PoseOptions& option
     if (!spec.com_shift.allFinite()) throw Error("--com-shift must be three finite numbers");
   }
   spec.torso_pitch = options.torso_pitch;
-  spec.knee_bend = options.IsStand() ? 0 : options.knee_bend;
+  spec.knee_bend = knee_target ? options.knee_bend : 0;
   spec.fixed = contacts;
   spec.roles.torso = options.torso;
   spec.roles.knees = options.knees;

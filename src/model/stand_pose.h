@@ -14,8 +14,8 @@
 
 namespace hbal {
 
-// the pose name that asks for it, wherever a keyframe name is taken (a keyframe of that name
-// is shadowed)
+// the pose name that asks for it, wherever a keyframe name is taken (a model's own keyframe of
+// that name is taken instead)
 constexpr const char* kStandPoseName = "stand";
 
 struct StandOptions {

@@ -13,7 +13,8 @@ Eigen::VectorXd ResolvePose(const Robot& robot, const PoseRef& pose,
                             const RoleNames& roles) {
   const std::string& from = pose.generated ? pose.spec.from : pose.keyframe;
   Eigen::VectorXd start;
-  if (from == kStandPoseName) {
+  // a keyframe named stand is the model's own: it wins over the generated pose
+  if (from == kStandPoseName && mj_name2id(robot.model(), mjOBJ_KEY, kStandPoseName) < 0) {
     StandOptions stand;
     stand.roles = roles;
     start = FindStandPose(robot, robot.BodyIds(contacts), stand).qpos;
