@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/SVD>
+
 #include "control/torque_optimization.h"
 
 namespace hbal {
@@ -10,6 +12,9 @@ namespace {
 
 // a diagonal entry of R below this fraction of the largest: [M_b; J_C] has dependent rows
 constexpr double kRank = 1e-12;
+// a joint coupling's force λ that moves θ̈ less than this fraction of the largest entry of F
+// (ζ₁ = ζ₁₀ + F f) does not show in the cost: the condensed qp would be singular in it
+constexpr double kLambdaRank = 1e-9;
 
 }  // namespace
 
@@ -39,7 +44,17 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
                                   const Eigen::MatrixXd& input_map, const Eigen::VectorXd& tau0,
                                   const TorqueWeights& weights) {
   const ConstrainedDynamics& dyn = *terms.dynamics;
-  const Eigen::MatrixXd& jp = terms.corner_jacobian;
+  // the unknowns: the point forces f and, for the model's joint couplings, their forces λ (J_eq,
+  // the last rows of J_C, below J_p): free and unweighted, else treated as f is
+  const int ne = dyn.equality_rows;
+  const int nc = static_cast<int>(terms.corner_jacobian.rows());
+  const Eigen::MatrixXd* unknowns = &terms.corner_jacobian;
+  if (ne > 0) {
+    stacked_.resize(nc + ne, terms.corner_jacobian.cols());
+    stacked_ << terms.corner_jacobian, dyn.Jc.bottomRows(ne);
+    unknowns = &stacked_;
+  }
+  const Eigen::MatrixXd& jp = *unknowns;
   if (weights.w_tau != 0 || std::isfinite(weights.torque_limit) || !(weights.w_a > 0) ||
       !(weights.w_u > 0)) {
     return false;
@@ -90,6 +105,14 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   f_map_.col(nf).tail(m) = -dyn.Jcdot_qvel;
   f_map_ = row_scale_.asDiagonal() * f_map_;
   l.solveInPlace(f_map_);
+  // λ must show in θ̈ (a coupling with an unactuated joint): between two motors it would trade
+  // against τ freely, and H would be singular
+  if (ne > 0) {
+    const Eigen::VectorXd sigma = f_map_.middleCols(nc, ne).jacobiSvd().singularValues();
+    if (!(sigma.minCoeff() > kLambdaRank * f_map_.leftCols(nf).cwiseAbs().maxCoeff())) {
+      return false;
+    }
+  }
   zeta10_ = f_map_.col(nf);
   // Q₁ᵀ[Kᵀ θ̈*] = [K₁ᵀ t₁]; with Q₂ the rest of an orthonormal basis, U_w = K Q₂ and t₂ = Q₂ᵀθ̈*
   // are needed only in [U_w t₂]ᵀ[U_w t₂] = [Kᵀ θ̈*]ᵀ[Kᵀ θ̈*] − [K₁ᵀ t₁]ᵀ[K₁ᵀ t₁]
@@ -123,13 +146,13 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   h_.selfadjointView<Eigen::Lower>().rankUpdate(v_.transpose());
   Eigen::MatrixXd& h = qp_.H;
   h = h_.topLeftCorner(nf, nf);
-  h.diagonal() += PointForceWeights(terms);
+  h.diagonal().head(nc) += PointForceWeights(terms);
   h.triangularView<Eigen::StrictlyUpper>() = h.transpose();
   qp_.g = h_.row(nf).head(nf).transpose();
 
   // the friction pyramids and f_z ≥ 0, the same every step
-  const int corners = nf / 3;
-  if (corners != corners_ || weights.friction != friction_) {
+  const int corners = nc / 3;
+  if (corners != corners_ || nf != unknowns_ || weights.friction != friction_) {
     const double inf = std::numeric_limits<double>::infinity();
     qp_.A_eq.resize(0, nf);
     qp_.b_eq.resize(0);
@@ -139,6 +162,7 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
     qp_.upper.setConstant(nf, inf);
     for (int c = 0; c < corners; ++c) qp_.lower[3 * c + 2] = 0;
     corners_ = corners;
+    unknowns_ = nf;
     friction_ = weights.friction;
   }
   return true;

@@ -5,8 +5,9 @@
 // never formed: only Q₁ = AᵀL⁻ᵀ and the projector I − Q₁Q₁ᵀ appear). Q is orthogonal, so
 // W_a (eq. 32) costs ½W_a‖ζ − Qᵀθ̈*‖², and in ζ₂ only that and the rank-k term of u (eq. 30)
 // remain: ζ₂ is minimised out in closed form through a k x k cholesky (push-through identity).
-// what is left is a qp over the point forces (3 per contact point: 24 for two box soles) whose
-// only constraints are the friction pyramids; its minimiser, expanded, is the full problem's
+// what is left is a qp over the point forces (3 per contact point: 24 for two box soles), and
+// the forces λ of the model's joint couplings (free, as f without bounds or weight), whose only
+// constraints are the friction pyramids; its minimiser, expanded, is the full problem's
 // (the minimiser is unique). for W_τ = 0, no torque limit and an Sᵀ with one nonzero per
 // actuator (one joint each); otherwise TorqueOptimizer::Formulate is used.
 #ifndef HBAL_CONTROL_CONDENSED_TORQUE_QP_H_
@@ -61,6 +62,8 @@ class CondensedTorqueQp {
   Eigen::VectorXd scratch_, zeta_;
   double w_a_ = 1;
   int corners_ = -1;
+  int unknowns_ = -1;                      // f's and λ's count the constraints were built for
+  Eigen::MatrixXd stacked_;                // [J_p; J_eq] when the model has joint couplings
   double friction_ = -1;
   QuadraticProgram qp_;
 };

@@ -25,7 +25,8 @@ double FullObjective(const TorqueWeights& w, const Eigen::MatrixXd& input_map,
 }  // namespace
 
 Eigen::VectorXd PointForceWeights(const TorqueProblemTerms& terms) {
-  const int contacts = static_cast<int>(terms.dynamics->Jc.rows()) / 6;
+  const ConstrainedDynamics& dyn = *terms.dynamics;
+  const int contacts = static_cast<int>(dyn.Jc.rows() - dyn.equality_rows) / 6;
   if (terms.w_c.size() != contacts) {
     throw Error("torque optimisation: W_c needs one weight per contact body");
   }
@@ -75,10 +76,11 @@ QuadraticProgram TorqueOptimizer::Formulate(const TorqueProblemTerms& terms) con
   const int n = static_cast<int>(dyn.M.rows());
   const int nu = static_cast<int>(tau0_.size());
   const int nf = static_cast<int>(terms.corner_jacobian.rows());
+  const int ne = dyn.equality_rows;
   const int corners = nf / 3;
   const Eigen::VectorXd w_c = PointForceWeights(terms);
-  const int nx = n + nu + nf;
-  const int tau_at = n, f_at = n + nu;
+  const int nx = n + nu + nf + ne;
+  const int tau_at = n, f_at = n + nu, lambda_at = n + nu + nf;
   const double inf = std::numeric_limits<double>::infinity();
 
   QuadraticProgram qp;
@@ -99,6 +101,7 @@ QuadraticProgram TorqueOptimizer::Formulate(const TorqueProblemTerms& terms) con
   qp.A_eq.topLeftCorner(n, n) = dyn.M;
   qp.A_eq.block(0, tau_at, n, nu) = -dyn.St;
   qp.A_eq.block(0, f_at, n, nf) = -terms.corner_jacobian.transpose();
+  qp.A_eq.block(0, lambda_at, n, ne) = -dyn.Jc.bottomRows(ne).transpose();
   qp.A_eq.bottomLeftCorner(m, n) = dyn.Jc;
   qp.b_eq.resize(n + m);
   qp.b_eq << -dyn.h, -dyn.Jcdot_qvel;
@@ -118,6 +121,8 @@ TorqueSolution TorqueOptimizer::Solve(const TorqueProblemTerms& terms) {
   TorqueSolution result;
   const int n = static_cast<int>(terms.dynamics->M.rows());
   const int nu = static_cast<int>(tau0_.size());
+  const int nf = static_cast<int>(terms.corner_jacobian.rows());
+  const int ne = terms.dynamics->equality_rows;
   PointForceWeights(terms);  // checks the contact terms
   if (!condensed_.Formulate(terms, input_map_, tau0_, weights_)) {
     QuadraticProgram qp = Formulate(terms);
@@ -127,14 +132,17 @@ TorqueSolution TorqueOptimizer::Solve(const TorqueProblemTerms& terms) {
     if (solution.status != QpStatus::kSolved) return result;
     result.qacc = solution.x.head(n);
     result.tau = solution.x.segment(n, nu);
-    result.corner_forces = solution.x.tail(solution.x.size() - n - nu);
+    result.corner_forces = solution.x.segment(n + nu, nf);
+    result.equality_forces = solution.x.tail(ne);
     result.objective = solution.objective;
     return result;
   }
+  // the condensed qp's unknowns: (f, λ)
   const QpSolution solution = solver_->Solve(condensed_.qp());
   result.status = solution.status;
   if (solution.status == QpStatus::kSolved) {
-    result.corner_forces = solution.x;
+    result.corner_forces = solution.x.head(nf);
+    result.equality_forces = solution.x.tail(ne);
     condensed_.Expand(terms, solution.x, &result.qacc, &result.tau);
     result.objective = FullObjective(weights_, input_map_, tau0_, terms, result);
   }
@@ -143,7 +151,7 @@ TorqueSolution TorqueOptimizer::Solve(const TorqueProblemTerms& terms) {
     full.objective = result.objective;
     if (solution.status == QpStatus::kSolved) {
       full.x.resize(n + nu + solution.x.size());
-      full.x << result.qacc, result.tau, result.corner_forces;
+      full.x << result.qacc, result.tau, solution.x;
     }
     log_->push_back({Formulate(terms), full, condensed_.qp()});
   }

@@ -44,14 +44,17 @@ struct TorqueSolution {
   Eigen::VectorXd tau;            // τ, nu
   Eigen::VectorXd qacc;           // the θ̈ the solution expects
   Eigen::VectorXd corner_forces;  // the expected contact forces, 3 per point, world frame
+  Eigen::VectorXd equality_forces;  // λ, one per joint coupling row of J_C (may be empty)
   double objective = 0;
 };
 
-// unknowns x = (θ̈, τ, f): minimise ½Z_u + ½Z_a + ½τᵀW_ττ + ½fᵀW_cf (eq. 29) with
-// u = ÛᵀSᵀ(τ − τ₀), subject to the equation of motion (4), M θ̈ + h = Sᵀτ + J_pᵀf, and the
-// contact constraint (6), J_Cθ̈ + J̇_Cθ̇ = 0, so that the expected forces are the ones that keep
-// the soles in place; every point force in its friction pyramid with f_z ≥ 0, which puts the
-// centre of pressure inside each sole (the convex polygon of its points, any number of them).
+// unknowns x = (θ̈, τ, f, λ): minimise ½Z_u + ½Z_a + ½τᵀW_ττ + ½fᵀW_cf (eq. 29) with
+// u = ÛᵀSᵀ(τ − τ₀), subject to the equation of motion (4), M θ̈ + h = Sᵀτ + J_pᵀf + J_eqᵀλ,
+// and the constraint (6), J_Cθ̈ + J̇_Cθ̇ = 0, so that the expected forces are the ones that keep
+// the soles in place (and the model's joint couplings, J_eq the last dyn.equality_rows rows of
+// J_C, λ their forces: free, unweighted; none for most robots); every point force in its
+// friction pyramid with f_z ≥ 0, which puts the centre of pressure inside each sole (the
+// convex polygon of its points, any number of them).
 // one solved problem, for cross-checking backends on the problems of a real run
 struct LoggedQp {
   QuadraticProgram qp;       // the full problem (Formulate)

@@ -72,24 +72,44 @@ ContactTorque ContactTorqueOn(const mjModel* m, mjData* d, const Eigen::VectorXd
   // least-norm point forces balancing the unactuated rows of eq. (4)
   Eigen::VectorXd load = dyn.M * qacc + dyn.h;
   Eigen::MatrixXd balance = z.transpose() * corner_jac.transpose();
-  Eigen::VectorXd forces = balance.completeOrthogonalDecomposition().solve(z.transpose() * load);
+  Eigen::VectorXd unactuated = z.transpose() * load;
+  // the model's joint couplings (the last rows of J_C) add their forces λ, free: Zᵀ(Mθ̈ + h) =
+  // ZᵀJ_pᵀf + ZᵀJ_eqᵀλ. their range is projected out of the balance (P = I − B_λB_λ⁺), f is
+  // found as without them, and λ = B_λ⁺(Zᵀ(Mθ̈ + h) − ZᵀJ_pᵀf)
+  const int ne = dyn.equality_rows;
+  const Eigen::MatrixXd equality_jac = dyn.Jc.bottomRows(ne);
+  Eigen::MatrixXd lambda_balance, projector;  // B_λ = ZᵀJ_eqᵀ, P
+  if (ne > 0) {
+    lambda_balance = z.transpose() * equality_jac.transpose();
+    Eigen::JacobiSVD<Eigen::MatrixXd> lambda_svd(lambda_balance, Eigen::ComputeThinU);
+    lambda_svd.setThreshold(1e-9);
+    const Eigen::MatrixXd range = lambda_svd.matrixU().leftCols(lambda_svd.rank());
+    projector = Eigen::MatrixXd::Identity(range.rows(), range.rows()) - range * range.transpose();
+    balance = projector * balance;
+    unactuated = projector * unactuated;
+  }
+  Eigen::VectorXd forces = balance.completeOrthogonalDecomposition().solve(unactuated);
   // a floor only pushes: when the least-norm forces pull or slip, the least-norm forces within
   // the friction pyramids instead (the same where the first are inside them)
   // (when no such forces balance the pose, e.g. a com beyond the soles, the least-norm forces
   // stay and FloorCanHold() says so)
   if (!InsidePyramids(forces)) {
-    const Eigen::VectorXd unactuated = z.transpose() * load;
     Eigen::VectorXd pushing = PyramidForces(balance, unactuated);
     if ((balance * pushing - unactuated).norm() <= kBalanceTolerance * unactuated.norm()) {
       forces = pushing;
     }
   }
-  // actuated rows: Sᵀ τ = M θ̈ + h − J_pᵀ f
+  // actuated rows: Sᵀ τ = M θ̈ + h − J_pᵀ f (− J_eqᵀλ)
   ContactTorque result;
   result.surfaces = std::move(surfaces);
   result.corner_forces = forces;
-  result.tau = dyn.St.completeOrthogonalDecomposition().solve(load - corner_jac.transpose() *
-                                                              forces);
+  Eigen::VectorXd actuated = load - corner_jac.transpose() * forces;
+  if (ne > 0) {
+    result.equality_forces = lambda_balance.completeOrthogonalDecomposition().solve(
+        z.transpose() * load - z.transpose() * (corner_jac.transpose() * forces));
+    actuated -= equality_jac.transpose() * result.equality_forces;
+  }
+  result.tau = dyn.St.completeOrthogonalDecomposition().solve(actuated);
   result.acceleration_residual = (dyn.Acceleration(result.tau) - qacc).norm();
 
   result.min_normal_force = forces.size() ? std::numeric_limits<double>::infinity() : 0.0;

@@ -20,11 +20,14 @@ namespace hbal {
 // range(J_Cᵀ), which Φ annihilates, so Φ₀Sᵀτ₀ + φ₀ = 0 holds exactly. when those forces pull on
 // a point or leave its μ = 1 friction pyramid (a com near a sole's edge), the least-norm forces
 // inside the pyramids are taken instead (non-negative least squares on the pyramid edges; the
-// balance then holds to ~1e-9 relative). the same rule gives τᵢ at sampled poses.
+// balance then holds to ~1e-9 relative). the same rule gives τᵢ at sampled poses. a model's
+// joint couplings (rows of J_C below the contacts') add their forces λ to the balance, free
+// (not in the norm): Zᵀh = ZᵀJ_pᵀf + ZᵀJ_eqᵀλ.
 struct ContactTorque {
   Eigen::VectorXd tau;                   // τ, nu
   std::vector<ContactSurface> surfaces;  // where the forces act, at the pose
   Eigen::VectorXd corner_forces;         // world-frame force at each contact point, 3 per point
+  Eigen::VectorXd equality_forces;       // λ of the model's joint couplings (empty without)
   double acceleration_residual;          // |Φ Sᵀ τ + φ − θ̈| (eq. 7; eq. 8 at rest), rad/s²
   double min_normal_force;               // smallest point force along the floor normal (+z), N
   double max_friction_ratio;             // largest tangential / normal point force

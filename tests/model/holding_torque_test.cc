@@ -1,12 +1,15 @@
 #include "model/holding_torque.h"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "model/constrained_dynamics.h"
+#include "model/contact_surface.h"
 #include "model/pose_ik.h"
 #include "model/robot.h"
-#include "model/contact_surface.h"
 #include "test_paths.h"
 
 namespace hbal {
@@ -106,6 +109,60 @@ TEST_F(HoldingTorqueTest, ComNearASoleEdgeStillGetsForcesTheFloorCanGive) {
   const double weight = robot_.TotalMass() * 9.81;
   EXPECT_NEAR(fz, weight, 1e-6 * weight);
   EXPECT_GT(left, 0.8 * weight);
+}
+
+// the test robots whose feet are not boxes (tests/robots/): 4 and 6 contact points a sole; the
+// floor holds τ₀ (every point pushing, inside its pyramid) and eq. (8) holds to round-off
+TEST(HoldingTorqueShapesTest, CapsuleAndMeshFeetHoldTheStandingPose) {
+  for (const std::string name : {"capsule_feet", "mesh_feet"}) {
+    SCOPED_TRACE(name);
+    Robot robot = Robot::Load(testing::RepoPath("tests/robots/" + name + ".xml"));
+    const ContactTorque hold = ComputeHoldingTorque(robot.model(), robot.data(),
+                                                    robot.PoseQpos("stand"),
+                                                    robot.BodyIds({"left_foot", "right_foot"}));
+    const int points = name == "mesh_feet" ? 6 : 4;
+    ASSERT_EQ(hold.surfaces.size(), 2u);
+    EXPECT_EQ(hold.surfaces[0].size(), points);
+    EXPECT_EQ(hold.corner_forces.size(), 3 * 2 * points);
+    EXPECT_LE(hold.acceleration_residual, 1e-9);  // measured 5e-13 and 2e-13
+    EXPECT_TRUE(hold.FloorCanHold());
+    EXPECT_GT(hold.min_normal_force, 1.0);  // N: every point pushes (measured 43 and 18)
+    double fz = 0;
+    for (int c = 0; c < hold.corner_forces.size() / 3; ++c) fz += hold.corner_forces[3 * c + 2];
+    EXPECT_NEAR(fz, robot.TotalMass() * 9.81, 1e-6 * robot.TotalMass() * 9.81);
+  }
+}
+
+// tests/robots/mimic_joint.xml: an unactuated neck coupled to the waist, q_neck = 0.5 q_waist.
+// τ₀ holds the pose with the coupling's force λ in the balance: eq. (8) to round-off, the whole
+// equation of motion at rest h = Sᵀτ₀ + J_pᵀf + J_eqᵀλ row by row, and λ is the head's gravity
+// moment about the neck (the neck row has no motor, J_eq's entry there is 1)
+TEST(HoldingTorqueShapesTest, AJointCouplingCarriesItsForce) {
+  Robot robot = Robot::Load(testing::RepoPath("tests/robots/mimic_joint.xml"));
+  const mjModel* m = robot.model();
+  const VectorXd stand = robot.PoseQpos("stand");
+  const std::vector<int> feet = robot.BodyIds({"left_foot", "right_foot"});
+  const ContactTorque hold = ComputeHoldingTorque(m, robot.data(), stand, feet);
+  ASSERT_EQ(hold.equality_forces.size(), 1);
+  EXPECT_LE(hold.acceleration_residual, 1e-9);
+  EXPECT_TRUE(hold.FloorCanHold());
+  const ConstrainedDynamics dyn = ComputeConstrainedDynamics(
+      m, robot.data(), stand, VectorXd::Zero(m->nv), feet, DynamicsTerms::kEquationOfMotion);
+  ASSERT_EQ(dyn.equality_rows, 1);
+  MjDataPtr d = robot.MakeData();
+  mju_copy(d->qpos, stand.data(), m->nq);
+  mj_kinematics(m, d.get());
+  mj_comPos(m, d.get());
+  std::vector<ContactSurface> soles = hold.surfaces;
+  const Eigen::MatrixXd jp = ContactPointJacobian(m, d.get(), soles);
+  const VectorXd residual = dyn.h - dyn.St * hold.tau - jp.transpose() * hold.corner_forces -
+                            dyn.Jc.bottomRows(1).transpose() * hold.equality_forces;
+  // 1e-9 N·m against loads of ~500 N: round-off of the least-squares solves
+  EXPECT_LE(residual.cwiseAbs().maxCoeff(), 1e-9);
+  // the head (4 kg, com 5 cm ahead of the neck, level at stand): λ = h_neck = m g 0.05 = 1.96 N·m
+  const int neck = m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, "neck")];
+  EXPECT_NEAR(hold.equality_forces[0], dyn.h[neck], 1e-9);
+  EXPECT_NEAR(std::abs(hold.equality_forces[0]), 4 * 9.81 * 0.05, 1e-9);
 }
 
 }  // namespace
