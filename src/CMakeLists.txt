@@ -1,7 +1,8 @@
-# one library per pipeline stage, its sources the .cc files of its folder; a stage links only
-# the stages before it.
+# one library per pipeline stage, its sources the .cc files of its folder and its subfolders
+# (src/scenario/expectations/); a stage links only the stages before it.
 function(hbal_stage name)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cc
+       ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*/*.cc)
   add_library(hbal_${name} ${sources})
   target_include_directories(hbal_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(hbal_${name} ${ARGN})

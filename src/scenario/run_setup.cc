@@ -68,7 +68,7 @@ void BuildControllers(const Scenario& scenario, RunSetup* setup) {
   }
 }
 
-// the pushed bodies and the bodies the expectations name
+// the pushed bodies (the expectations check the bodies they name: scenario/expectations/)
 void ResolveBodies(const Scenario& scenario, RunSetup* setup) {
   const Robot& robot = setup->robot;
   for (const PushSpec& push : scenario.pushes) {
@@ -79,27 +79,6 @@ void ResolveBodies(const Scenario& scenario, RunSetup* setup) {
     }
   }
   setup->foot_list.assign(setup->feet.begin(), setup->feet.end());
-  setup->tracked = setup->foot_list;
-  for (const auto& [body, distance] : scenario.expect.forward_min) {
-    try {
-      const int id = robot.BodyId(body);
-      if (!setup->feet.count(id)) setup->tracked.push_back(id);
-    } catch (const Error& e) {
-      throw Error(scenario.path + ": expect: forward_min: " + e.what());
-    }
-  }
-  for (const std::string& body : scenario.expect.final_support) {
-    int id = -1;
-    try {
-      id = robot.BodyId(body);
-    } catch (const Error& e) {
-      throw Error(scenario.path + ": expect: final_support: " + e.what());
-    }
-    if (!setup->feet.count(id)) {
-      throw Error(scenario.path + ": expect: final_support: '" + body +
-                  "' is no controller's contact body");
-    }
-  }
 }
 
 // the first controller's contact bodies stand on the floor at the initial pose (a later

@@ -31,7 +31,6 @@ struct RunSetup {
   std::vector<std::vector<int>> contact_sets;  // each controller's contact bodies
   std::set<int> feet;                          // every controller's contact bodies
   std::vector<int> foot_list;                  // the same, in id order
-  std::vector<int> tracked;                    // feet, then bodies named in expect.forward_min
   std::vector<int> push_bodies;                // one per push
   int k_max = 0;                               // the largest order
   std::vector<Eigen::Vector3d> nominal_coms;   // the com at each controller's nominal pose

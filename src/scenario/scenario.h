@@ -4,6 +4,7 @@
 #define HBAL_SCENARIO_SCENARIO_H_
 
 #include <algorithm>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -76,52 +77,20 @@ struct SwitchingSpec {
   int line = 0;
 };
 
-struct Expectations {
-  std::optional<bool> upright;          // never fell (false: must fall)
-  // the com's capture point never left the support polygon while controlled (false: it did)
-  std::optional<bool> capture_inside;
-  std::optional<double> q_max;          // max over the run of |q|, reduced coordinates
-  std::optional<double> final_q_max;    // |q| at the end
-  std::optional<double> foot_tilt_max;  // largest tilt of a contact body's sole, rad
-  std::optional<double> tilted_time_max;  // time with a sole tilted over tilt_threshold, s
-  std::optional<double> fall_time_min;  // s: a fall, if any, comes no earlier than this
-  std::optional<double> final_com_error_max;    // m: com at the end from the last nominal's
-  std::optional<double> final_joint_error_max;  // rad: largest |θ ⊖ θ_ref| of a hinge, at the end
-  // the fidelity's overall normalised rms of q_full − q_reduced (summary.json) ≤ this
-  std::optional<double> fidelity_max;
-  std::optional<int> switches_min;      // controller switches made, in order
-  // m: bodies that must end at least this far forward (+x) of where they started
-  std::vector<std::pair<std::string, double>> forward_min;
-  // bodies that must each carry more than switching.land_force at the end
-  std::vector<std::string> final_support;
-  double tilt_threshold = 0.02;         // rad: a sole tilted more than this is off the floor
-  // recovered: never fell, and over the last `window` s of the run, controlled throughout,
-  // |q| and |q̇| under their limits and every contact sole within tilt_threshold, and at the end
-  // the capture point inside the support polygon by capture_margin (report.h, docs/reference.md)
-  std::optional<bool> recovered;
-  // what a working controller achieves before a fall it cannot prevent: |q| ≤ limit at every
-  // t < until; the com within `within` m of the running controller's nominal com by `by` s
-  struct QWithin {
-    double limit = 0, until = 0;
-  };
-  std::optional<QWithin> q_within;
-  struct ComReached {
-    double within = 0, by = 0;
-  };
-  std::optional<ComReached> com_reached;
-  // defaults (measured on robot A's nine standing scenarios, docs/results.md, "Checks that see a broken controller"): at most
-  // |q| 0.020 and |q̇| 0.037 over the last 0.5 s, capture margin at least 0.081 m at the end;
-  // a run 0.15 s before its fall has |q| > 0.5
-  struct Recovery {
-    double window = 0.5;           // s
-    double capture_margin = 0.01;  // m
-    double q_max = 0.05;           // |q| over the window
-    double qdot_max = 0.1;         // |q̇| over the window, 1/s
-  } recovery;
-  // the other qp backend's objective on the checked problems within this of the controller's
-  // (relative, max(1, |objective|)): measured at most 1.2e-12 over the scenarios, so 1e-6 is
-  // far above round-off and far below a wrong answer; none: off (solver_agreement: false)
-  std::optional<double> solver_agreement = 1e-6;
+class Expectation;  // scenario/expectation.h
+
+// the `expect:` section: every registered expectation (scenario/expectations/registry.cc), in
+// the order they are judged, each with what the scenario gave it (docs/reference.md, "expect");
+// a key not given leaves its expectation at its defaults, and most then judge nothing
+class Expectations {
+ public:
+  Expectations();  // every registered one at its defaults: upright expected, solver_agreement
+  explicit Expectations(std::vector<std::shared_ptr<const Expectation>> all)
+      : all_(std::move(all)) {}
+  const std::vector<std::shared_ptr<const Expectation>>& all() const { return all_; }
+
+ private:
+  std::vector<std::shared_ptr<const Expectation>> all_;
 };
 
 struct RenderSpec {

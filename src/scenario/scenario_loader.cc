@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <set>
 #include <string>
 
@@ -12,111 +13,13 @@
 #include "model/humanoid_design.h"
 #include "model/robot_generator.h"
 #include "model/utf8.h"
+#include "scenario/expectation.h"
+#include "scenario/map_reader.h"
 #include "scenario/scenario.h"
 #include "scenario/scenario_overrides.h"
 
 namespace hbal {
 namespace {
-
-// reads one yaml map, remembering the keys it was asked for so that the rest are errors
-class MapReader {
- public:
-  MapReader(const YAML::Node& node, const std::string& file, const std::string& what)
-      : node_(node), file_(file) {
-    if (!node.IsMap()) Fail(node, what + " must be a map of keys");
-  }
-  [[noreturn]] void Fail(const YAML::Node& at, const std::string& message) const {
-    // a node set by --set has no place in the file
-    const int line = at.Mark().line + 1;
-    throw Error(file_ + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
-  }
-  int line() const { return node_.Mark().line + 1; }
-  [[noreturn]] void FailLine(int line, const std::string& message) const {
-    throw Error(file_ + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
-  }
-  bool Has(const std::string& key) {
-    known_.insert(key);
-    return static_cast<bool>(node_[key]);
-  }
-  YAML::Node Get(const std::string& key) {
-    known_.insert(key);
-    return node_[key];
-  }
-  YAML::Node Required(const std::string& key) {
-    if (!Has(key)) Fail(node_, "missing key '" + key + "'");
-    return node_[key];
-  }
-  double Number(const YAML::Node& value, const std::string& key) const {
-    double number = 0;
-    try {
-      number = value.as<double>();
-    } catch (const YAML::Exception&) {
-      Fail(value, "'" + key + "' must be a number");
-    }
-    if (!std::isfinite(number)) Fail(value, "'" + key + "' must be finite, not " +
-                                            value.as<std::string>());
-    return number;
-  }
-  void ReadNumber(const std::string& key, double* out) {
-    if (Has(key)) *out = Number(node_[key], key);
-  }
-  void ReadPositive(const std::string& key, double* out) {
-    if (!Has(key)) return;
-    *out = Number(node_[key], key);
-    if (!(*out > 0)) Fail(node_[key], "'" + key + "' must be positive");
-  }
-  void ReadNonNegative(const std::string& key, double* out) {
-    if (!Has(key)) return;
-    *out = Number(node_[key], key);
-    if (*out < 0) Fail(node_[key], "'" + key + "' must not be negative");
-  }
-  void ReadInt(const std::string& key, int* out) {
-    if (!Has(key)) return;
-    try {
-      *out = node_[key].as<int>();
-    } catch (const YAML::Exception&) {
-      Fail(node_[key], "'" + key + "' must be an integer");
-    }
-  }
-  void ReadBool(const std::string& key, bool* out) {
-    if (!Has(key)) return;
-    try {
-      *out = node_[key].as<bool>();
-    } catch (const YAML::Exception&) {
-      Fail(node_[key], "'" + key + "' must be true or false");
-    }
-  }
-  void ReadString(const std::string& key, std::string* out) {
-    if (!Has(key)) return;
-    if (!node_[key].IsScalar()) Fail(node_[key], "'" + key + "' must be a string");
-    *out = node_[key].as<std::string>();
-  }
-  Eigen::Vector3d Vector3(const YAML::Node& value, const std::string& key) const {
-    if (!value.IsSequence() || value.size() != 3) Fail(value, "'" + key + "' must be [x, y, z]");
-    return Eigen::Vector3d(Number(value[0], key), Number(value[1], key), Number(value[2], key));
-  }
-  std::vector<std::string> Strings(const YAML::Node& value, const std::string& key) const {
-    if (!value.IsSequence()) Fail(value, "'" + key + "' must be a list of names");
-    std::vector<std::string> names;
-    for (const YAML::Node& item : value) {
-      if (!item.IsScalar()) Fail(item, "'" + key + "' must be a list of names");
-      names.push_back(item.as<std::string>());
-    }
-    return names;
-  }
-  // call last: any key not asked for is an error
-  void RejectUnknownKeys() const {
-    for (const auto& entry : node_) {
-      std::string key = entry.first.as<std::string>();
-      if (!known_.count(key)) Fail(entry.first, "unknown key '" + key + "'");
-    }
-  }
-
- private:
-  YAML::Node node_;
-  std::string file_;
-  std::set<std::string> known_;
-};
 
 // a scenario's length: 10 steps of the humanoid's 1 ms at least (a shorter run judges nothing);
 // 1e5 s at most, 1e8 steps, some 4 h at the 6.8x real time of a run without pictures (docs/speed.md,
@@ -132,8 +35,7 @@ constexpr int kMaxDepth = 64;
 // read the first)
 void CheckKeys(const YAML::Node& node, const std::string& file, long* budget, int depth = 0) {
   auto fail = [&](const YAML::Node& at, const std::string& message) {
-    const int line = at.Mark().line + 1;
-    throw Error(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
+    FailAtNode(file, at, message);
   };
   if (--*budget < 0) {
     fail(node, "more than " + std::to_string(kMaxNodes) + " values (aliases repeated?)");
@@ -346,97 +248,17 @@ PushSpec ReadPush(const YAML::Node& node, const std::string& file) {
   return push;
 }
 
+// every registered expectation reads its keys (scenario/expectation.h); the rest are unknown
 Expectations ReadExpectations(const YAML::Node& node, const std::string& file) {
   MapReader r(node, file, "'expect'");
-  Expectations expect;
-  if (r.Has("upright")) {
-    bool upright = true;
-    r.ReadBool("upright", &upright);
-    expect.upright = upright;
-  }
-  if (r.Has("capture_inside")) {
-    bool inside = true;
-    r.ReadBool("capture_inside", &inside);
-    expect.capture_inside = inside;
-  }
-  auto optional = [&](const char* key, std::optional<double>* out) {
-    double value = 0;
-    if (!r.Has(key)) return;
-    r.ReadNonNegative(key, &value);
-    *out = value;
-  };
-  optional("q_max", &expect.q_max);
-  optional("final_q_max", &expect.final_q_max);
-  optional("foot_tilt_max", &expect.foot_tilt_max);
-  optional("tilted_time_max", &expect.tilted_time_max);
-  optional("fall_time_min", &expect.fall_time_min);
-  optional("final_com_error_max", &expect.final_com_error_max);
-  optional("final_joint_error_max", &expect.final_joint_error_max);
-  optional("fidelity_max", &expect.fidelity_max);
-  if (r.Has("switches_min")) {
-    int switches = 0;
-    r.ReadInt("switches_min", &switches);
-    if (switches < 0) r.Fail(r.Get("switches_min"), "'switches_min' must not be negative");
-    expect.switches_min = switches;
-  }
-  if (r.Has("forward_min")) {
-    YAML::Node bodies = r.Get("forward_min");
-    if (!bodies.IsMap()) r.Fail(bodies, "'forward_min' must map body names to distances");
-    for (const auto& entry : bodies) {
-      expect.forward_min.push_back(
-          {entry.first.as<std::string>(), r.Number(entry.second, "forward_min")});
-    }
-  }
-  if (r.Has("final_support")) {
-    expect.final_support = r.Strings(r.Get("final_support"), "final_support");
-  }
-  r.ReadPositive("tilt_threshold", &expect.tilt_threshold);
-  if (r.Has("recovered")) {
-    bool recovered = true;
-    r.ReadBool("recovered", &recovered);
-    expect.recovered = recovered;
-  }
-  // a map of exactly two positive numbers, {first: a, second: b}
-  auto pair = [&](const char* key, const char* first, double* a, const char* second, double* b) {
-    MapReader values(r.Get(key), file, std::string("'") + key + "'");
-    values.Required(first);
-    values.ReadPositive(first, a);
-    values.Required(second);
-    values.ReadPositive(second, b);
-    values.RejectUnknownKeys();
-  };
-  if (r.Has("q_within")) {
-    Expectations::QWithin value;
-    pair("q_within", "limit", &value.limit, "until", &value.until);
-    expect.q_within = value;
-  }
-  if (r.Has("com_reached")) {
-    Expectations::ComReached value;
-    pair("com_reached", "within", &value.within, "by", &value.by);
-    expect.com_reached = value;
-  }
-  if (r.Has("recovery")) {
-    MapReader limits(r.Get("recovery"), file, "'recovery'");
-    limits.ReadPositive("window", &expect.recovery.window);
-    limits.ReadNumber("capture_margin", &expect.recovery.capture_margin);
-    limits.ReadPositive("q_max", &expect.recovery.q_max);
-    limits.ReadPositive("qdot_max", &expect.recovery.qdot_max);
-    limits.RejectUnknownKeys();
-  }
-  if (r.Has("solver_agreement")) {
-    // a tolerance, or false: off
-    const YAML::Node value = r.Get("solver_agreement");
-    bool on = true;
-    if (YAML::convert<bool>::decode(value, on) && !on) {
-      expect.solver_agreement.reset();
-    } else {
-      double tolerance = 0;
-      r.ReadPositive("solver_agreement", &tolerance);
-      expect.solver_agreement = tolerance;
-    }
+  std::vector<std::shared_ptr<const Expectation>> all;
+  for (ExpectationFactory make : ExpectationRegistry()) {
+    std::unique_ptr<Expectation> expectation = make();
+    expectation->Read(r);
+    all.push_back(std::move(expectation));
   }
   r.RejectUnknownKeys();
-  return expect;
+  return Expectations(std::move(all));
 }
 
 SwitchingSpec ReadSwitching(const YAML::Node& node, const std::string& file) {
@@ -609,6 +431,16 @@ Scenario ReadScenario(const YAML::Node& root, const std::string& path) {
 }
 
 }  // namespace
+
+Expectations ParseExpectations(const std::string& yaml) {
+  YAML::Node node;
+  try {
+    node = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw Error("expect: " + e.msg);
+  }
+  return ReadExpectations(node, "expect");
+}
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
   if (!IsValidUtf8(path)) {

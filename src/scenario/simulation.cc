@@ -12,8 +12,10 @@
 #include "model/robot.h"
 #include "model/support_polygon.h"
 #include "model/tangent.h"
+#include "scenario/expectation.h"
 #include "scenario/measurements.h"
 #include "scenario/poses.h"
+#include "scenario/recorder.h"
 #include "scenario/run_setup.h"
 #include "scenario/solver_check.h"
 
@@ -54,42 +56,6 @@ Eigen::VectorXd InitialPose(const Scenario& scenario, const Robot& robot) {
   }
 }
 
-// the full robot's q against the reduced model's, over one controller's phase
-class FidelityMeter {
- public:
-  FidelityMeter(int controller, int k) : sum_(Eigen::VectorXd::Zero(k)) {
-    phase_.controller = controller;
-  }
-  void Add(double time, const Eigen::VectorXd& q_full, const Eigen::VectorXd& q_reduced) {
-    const Eigen::VectorXd difference = q_full - q_reduced;
-    sum_ += difference.cwiseAbs2();
-    difference_sum_ += difference.squaredNorm();
-    reduced_norm_max_ = std::max(reduced_norm_max_, q_reduced.norm());
-    if (phase_.steps == 0) phase_.start = time;
-    phase_.end = time;
-    ++phase_.steps;
-  }
-  // undefined when no step was compared, or the reduced model never moved (a push it does not
-  // see, from rest)
-  PhaseFidelity Result() const {
-    PhaseFidelity phase = phase_;
-    if (phase.steps == 0) {
-      phase.undefined_reason = "no controlled step";
-    } else if (reduced_norm_max_ <= 1e-9) {
-      phase.undefined_reason = "the reduced model did not move (no disturbance enters eq. 3)";
-    } else {
-      phase.normalised_rms = (sum_ / phase.steps).cwiseSqrt() / reduced_norm_max_;
-      phase.overall = std::sqrt(difference_sum_ / phase.steps) / reduced_norm_max_;
-    }
-    return phase;
-  }
-
- private:
-  PhaseFidelity phase_;
-  Eigen::VectorXd sum_;
-  double difference_sum_ = 0, reduced_norm_max_ = 0;
-};
-
 // the reduced model of a controller under its own lqr and observer, from the measured state
 std::unique_ptr<ReducedSimulation> StartReducedSimulation(const BalanceController& controller,
                                                           const ControllerSpec& spec,
@@ -105,41 +71,6 @@ std::unique_ptr<ReducedSimulation> StartReducedSimulation(const BalanceControlle
   return reduced;
 }
 
-// the com against the running controller's nominal com (d after mj_comPos: mj_step2's
-// kinematics hold subtree_com)
-void RecordComError(const mjData* d, const Eigen::Vector3d& nominal, double time,
-                    const Scenario& scenario, RunResult* result) {
-  const double error = (Eigen::Map<const Eigen::Vector3d>(d->subtree_com) - nominal).norm();
-  if (result->com_error_min < 0 || error < result->com_error_min) result->com_error_min = error;
-  const auto& reached = scenario.expect.com_reached;
-  if (reached && error <= reached->within && result->com_reached_time < 0) {
-    result->com_reached_time = time;
-  }
-}
-
-// the first phase is the run's headline fidelity (summary.json fidelity)
-void ReportFidelity(const std::vector<PhaseFidelity>& phases, RunResult* result) {
-  result->fidelity_phases = phases;
-  if (phases.empty() || phases[0].overall < 0) return;
-  result->fidelity = phases[0].normalised_rms;
-  result->fidelity_overall = phases[0].overall;
-}
-
-// the last window of the run, for expect.recovered: |q|, |q̇| and the soles' tilt
-void RecordEndWindow(const mjModel* m, const mjData* d, const ReducedModel& model,
-                     const Eigen::VectorXd& q, bool controlled, bool first, EndWindow* window) {
-  double tilt = 0;
-  for (int body : model.contact_bodies) {
-    tilt = std::max(tilt, std::acos(std::clamp(d->xmat[9 * body + 8], -1.0, 1.0)));
-  }
-  const double qdot =
-      (model.U.transpose() * Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv)).norm();
-  window->q_max = first ? q.norm() : std::max(window->q_max, q.norm());
-  window->qdot_max = first ? qdot : std::max(window->qdot_max, qdot);
-  window->tilt_max = first ? tilt : std::max(window->tilt_max, tilt);
-  window->controlled = (first || window->controlled) && controlled;
-}
-
 // the largest |τ| applied, its actuator and time
 void RecordTorque(const mjModel* m, const Eigen::VectorXd& tau, double time, RunResult* result) {
   int actuator = 0;
@@ -148,58 +79,6 @@ void RecordTorque(const mjModel* m, const Eigen::VectorXd& tau, double time, Run
     result->torque_max = tau_max;
     result->torque_max_actuator = ObjectName(m, mjOBJ_ACTUATOR, actuator, "actuator");
     result->torque_max_time = time;
-  }
-}
-
-void RecordCapturePoint(const CapturePoint& capture, double time, bool first,
-                        RunResult* result) {
-  if (first || capture.margin < result->capture_margin_min) {
-    result->capture_margin_min = capture.margin;
-    result->capture_margin_min_time = time;
-  }
-  if (capture.margin < 0 && result->capture_outside_time < 0) {
-    result->capture_outside_time = time;
-  }
-}
-
-// the largest sole tilt of the running controller's contacts, and how long one was over the
-// threshold
-void RecordTilt(const mjData* d, const std::vector<int>& contacts, double threshold,
-                double time, double dt, RunResult* result) {
-  bool tilted = false;
-  for (int body : contacts) {
-    const double tilt = std::acos(std::clamp(d->xmat[9 * body + 8], -1.0, 1.0));
-    result->foot_tilt_max = std::max(result->foot_tilt_max, tilt);
-    tilted = tilted || tilt > threshold;
-  }
-  if (tilted) result->tilted_time += dt;
-  if (tilted && result->first_tilt_time < 0) result->first_tilt_time = time;
-}
-
-// where the run ended against the last controller's nominal pose, and how far bodies moved
-void RecordEnd(const RunSetup& setup, mjData* d, const std::vector<double>& start_x,
-               const FootForces& forces, RunResult* result) {
-  const mjModel* m = setup.robot.model();
-  const ReducedModel& last = result->models.back();
-  MjDataPtr nominal = setup.robot.MakeData();
-  mju_copy(nominal->qpos, last.qpos0.data(), m->nq);
-  mj_kinematics(m, nominal.get());
-  mj_comPos(m, nominal.get());
-  mj_kinematics(m, d);
-  mj_comPos(m, d);
-  result->final_com_error = (Eigen::Map<const Eigen::Vector3d>(d->subtree_com) -
-                             Eigen::Map<const Eigen::Vector3d>(nominal->subtree_com))
-                                .norm();
-  const Eigen::VectorXd error =
-      PoseDifference(m, last.qpos0, Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq));
-  result->final_joint_error = error.tail(m->nv - 6).cwiseAbs().maxCoeff();
-  for (size_t i = 0; i < setup.tracked.size(); ++i) {
-    const int body = setup.tracked[i];
-    result->forward_motion.emplace_back(setup.robot.BodyName(body),
-                                        d->xpos[3 * body] - start_x[i]);
-  }
-  for (size_t b = 0; b < setup.foot_list.size() && b < forces.fz.size(); ++b) {
-    result->final_fz.emplace_back(setup.robot.BodyName(setup.foot_list[b]), forces.fz[b]);
   }
 }
 
@@ -232,8 +111,6 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   mj_forward(m, d);
   const double minimum_height =
       scenario.fall_height_fraction * d->xpos[3 * setup.root_body + 2];
-  std::vector<double> start_x;
-  for (int body : setup.tracked) start_x.push_back(d->xpos[3 * body]);
 
   int active = 0;
   BalanceController* controller = &controllers[0];
@@ -244,8 +121,6 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   // each controller's reduced model under its lqr and observer, from the state it starts at
   std::unique_ptr<ReducedSimulation> reduced =
       StartReducedSimulation(*controller, scenario.controllers[0], m, d);
-  std::vector<PhaseFidelity> phases;
-  auto fidelity = std::make_unique<FidelityMeter>(0, controller->model().k);
   result.solver = scenario.controllers[0].solver;
 
   Trajectory& trajectory = result.trajectory;
@@ -253,10 +128,14 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   if (callbacks.on_columns) callbacks.on_columns(trajectory.columns);
   const long steps = std::lround(scenario.duration / dt);
   const int progress_every = std::max(1, static_cast<int>(std::lround(0.1 / dt)));
-  // the steps of expect.recovered's window: the last ones, at least one
-  const long window_steps = std::clamp(
-      std::lround(scenario.expect.recovery.window / dt), 1L, std::max(1L, steps));
-  result.end_window.window = window_steps * dt;
+  // every expectation's measurement
+  std::vector<std::unique_ptr<Recorder>> recorders;
+  for (const auto& expectation : scenario.expect.all()) {
+    if (std::unique_ptr<Recorder> recorder = expectation->MakeRecorder()) {
+      recorders.push_back(std::move(recorder));
+    }
+  }
+  for (auto& recorder : recorders) recorder->Start({scenario, setup, m, d, steps, dt}, &result);
   if (callbacks.keep_trajectory) trajectory.rows.reserve(steps);
   double wall_us = 0;
   FootForces forces;
@@ -322,15 +201,8 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     RowInputs row;
     row.q_reduced = reduced->state().head(model.k);
     reduced->Step();
-    if (controlled) fidelity->Add(time, control.y, row.q_reduced);
     const CapturePoint capture =
         MeasureCapturePoint(m, d, controller->surfaces(), result.capture_omega);
-    if (controlled) RecordCapturePoint(capture, time, step == 0, &result);
-    if (step >= steps - window_steps) {
-      RecordEndWindow(m, d, model, control.y, controlled, step == steps - window_steps,
-                      &result.end_window);
-      result.end_window.capture_margin = capture.margin;
-    }
     forces = MeasureFootForces(m, d, foot_list);
     row.time = time;
     row.controller = active;
@@ -345,15 +217,9 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     if (callbacks.on_row) callbacks.on_row(values);
     if (callbacks.keep_trajectory) trajectory.rows.push_back(std::move(values));
 
-    const double q_norm = control.y.norm();
-    if (scenario.expect.q_within && q_norm > scenario.expect.q_within->limit &&
-        result.q_exceed_time < 0) {
-      result.q_exceed_time = time;
-    }
-    if (controlled) RecordComError(d, setup.nominal_coms[active], time, scenario, &result);
-    result.q_max = std::max(result.q_max, q_norm);
-    result.final_q = q_norm;
-    RecordTilt(d, model.contact_bodies, scenario.expect.tilt_threshold, time, dt, &result);
+    const StepView view{step,  time,    dt,           m,       d,     controlled,
+                        active, model, control, row.q_reduced, capture, forces};
+    for (auto& recorder : recorders) recorder->Step(view, &result);
     if (callbacks.on_step) callbacks.on_step(time, m, d, arrows);
 
     const bool diverged = !Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq).allFinite();
@@ -380,9 +246,10 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
         active = sequence.current();
         controller = &controllers[active];
         controller->Reset(d);
-        phases.push_back(fidelity->Result());
         reduced = StartReducedSimulation(*controller, scenario.controllers[active], m, d);
-        fidelity = std::make_unique<FidelityMeter>(active, controller->model().k);
+        for (auto& recorder : recorders) {
+          recorder->Switch({time, active, controller->model()}, &result);
+        }
       }
     }
     if (callbacks.on_progress && (step + 1) % progress_every == 0) {
@@ -396,9 +263,14 @@ RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
     if (c.mpc()) result.mpc_constrained += c.mpc()->constrained();
     result.mpc_fallbacks += c.mpc_fallbacks();
   }
-  phases.push_back(fidelity->Result());
-  ReportFidelity(phases, &result);
-  if (result.simulated > 0) RecordEnd(setup, d, start_x, forces, &result);
+  // the end against the last controller's nominal pose
+  if (result.simulated > 0) {
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+  }
+  for (auto& recorder : recorders) {
+    recorder->End({setup, m, d, result.simulated > 0, forces}, &result);
+  }
   result.timing.wall_seconds = wall_us * 1e-6;
   result.solver_check = solver_check.result();
   return result;

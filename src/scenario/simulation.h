@@ -3,7 +3,9 @@
 #ifndef HBAL_SCENARIO_SIMULATION_H_
 #define HBAL_SCENARIO_SIMULATION_H_
 
+#include <any>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -95,6 +97,9 @@ struct RunResult {
   // per foot (every controller's contact bodies) and per body named in expect.forward_min
   std::vector<std::pair<std::string, double>> forward_motion;  // m, +x from start to end
   std::vector<std::pair<std::string, double>> final_fz;        // N, feet only, at the end
+  // what expectations that keep their measurement to themselves measured, by their key
+  // (scenario/expectation.h; a measurement the command line prints is a field above)
+  std::map<std::string, std::any> measured;
   Trajectory trajectory;
   RunTiming timing;
   SolverCheckResult solver_check;  // every scenario.solver_check s (solver_check.h)

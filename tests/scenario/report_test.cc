@@ -1,9 +1,11 @@
 #include "scenario/report.h"
 
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "scenario/expectation.h"
 #include "scenario/scenario.h"
 #include "scenario/simulation.h"
 
@@ -13,7 +15,7 @@ namespace {
 // the fidelity_max expectation on a run whose overall fidelity is `fidelity`
 ExpectationResult FidelityExpectation(double fidelity, double limit) {
   Scenario scenario;
-  scenario.expect.fidelity_max = limit;
+  scenario.expect = ParseExpectations("fidelity_max: " + std::to_string(limit));
   RunResult result;
   result.fidelity_overall = fidelity;
   for (const ExpectationResult& e : EvaluateExpectations(scenario, result)) {
@@ -45,7 +47,8 @@ TEST(ReportTest, NoFidelityExpectationUnlessAsked) {
 TEST(ReportTest, CaptureInsideComparesWhetherTheCapturePointLeft) {
   auto passed = [](bool expected, double outside_time) {
     Scenario scenario;
-    scenario.expect.capture_inside = expected;
+    scenario.expect =
+        ParseExpectations(std::string("capture_inside: ") + (expected ? "true" : "false"));
     RunResult result;
     result.capture_outside_time = outside_time;
     for (const ExpectationResult& e : EvaluateExpectations(scenario, result)) {

@@ -69,9 +69,6 @@ TEST(RunSetupTest, TwoControllersInOrderWithTheirBodies) {
   EXPECT_EQ(setup.contact_sets, (std::vector<std::vector<int>>{{left, right}, {left, right}}));
   EXPECT_EQ(setup.feet, (std::set<int>{left, right}));
   EXPECT_EQ(setup.foot_list, (std::vector<int>{std::min(left, right), std::max(left, right)}));
-  // the feet, then the bodies expect.forward_min names
-  EXPECT_EQ(setup.tracked.size(), 3u);
-  EXPECT_EQ(setup.tracked.back(), robot.BodyId("head"));
   EXPECT_EQ(setup.push_bodies, (std::vector<int>{robot.BodyId("chest")}));
   // the second nominal pose is generated from the first: the com 2 cm to the left (ik's
   // 1e-8 tolerance; 1e-6 asked), the feet where they were
@@ -106,16 +103,6 @@ TEST(RunSetupTest, AnUnknownPushBodyNamesTheFileAndLine) {
   // the push stands on line 9 of the file
   EXPECT_EQ(error.rfind(scenario.path + ":9: ", 0), 0u) << error;
   EXPECT_NE(error.find("unknown body 'torso'"), std::string::npos) << error;
-}
-
-TEST(RunSetupTest, AFinalSupportThatIsNoContactIsAnError) {
-  const testing::ScopedTempDir folder("run_setup");
-  std::string text = kTwoControllers;
-  text += "  final_support: [left_hand]\n";
-  const std::string error = SetupError(Load(folder, text));
-  EXPECT_NE(error.find("expect: final_support: 'left_hand' is no controller's contact body"),
-            std::string::npos)
-      << error;
 }
 
 TEST(RunSetupTest, AnOrderAboveTheRankNamesTheController) {
