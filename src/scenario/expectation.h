@@ -12,8 +12,6 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "scenario/map_reader.h"
 #include "scenario/recorder.h"
 #include "scenario/report.h"  // ExpectationResult
@@ -22,20 +20,16 @@
 
 namespace hbal {
 
-class Expectation {
+// an expectation is a measurement (recorder.h: its recorder, its summary.json fields, written
+// whether it is asked for or not) with a key of expect: and a verdict
+class Expectation : public Measurement {
  public:
-  virtual ~Expectation() = default;
   // reads its keys of the expect: map; a key it does not ask for is the map's error. a
   // scenario without expect: never reads: the defaults are the members'
   virtual void Read(MapReader& expect) = 0;
-  // its measurement of one run, or null: it judges what the run records anyway
-  virtual std::unique_ptr<Recorder> MakeRecorder() const { return nullptr; }
   // its verdicts, none when the scenario does not ask
   virtual void Judge(const Scenario& scenario, const RunResult& result,
                      std::vector<ExpectationResult>* out) const = 0;
-  // its fields of summary.json, written whether it is asked for or not
-  virtual void Summarise(const Scenario& /*scenario*/, const RunResult& /*result*/,
-                         nlohmann::json* /*summary*/) const {}
 };
 
 // `KEY: limit` (not negative) on one value of the run, judged value ≤ limit when given: most

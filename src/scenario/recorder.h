@@ -1,14 +1,20 @@
 // a recorder: one measurement of a run, owned in one place. RunScenario (simulation.h) shows
-// every recorder the run's start, each step and the end; each writes what it measured into the
-// RunResult. the expectations' measurements are recorders (scenario/expectation.h).
+// every recorder the run's start, each control period, each step's state, each switch of
+// controller and the end; each writes what it measured into the RunResult. a Measurement is a
+// recorder with its summary.json fields: the run's own (run_recorders.h) and the expectations'
+// (expectation.h).
 #ifndef HBAL_SCENARIO_RECORDER_H_
 #define HBAL_SCENARIO_RECORDER_H_
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 #include <Eigen/Core>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include "control/balance_controller.h"
 #include "reduction/reduced_model.h"
@@ -29,19 +35,36 @@ struct RunStart {
   double dt;   // s
 };
 
-// one step: the state at `time` as mj_step2 left it (its kinematics and contact forces)
+// one control period from the state at `time`: the controller's step and mj_step2. d holds
+// that state's kinematics and the contact and constraint forces of the step; the last period of
+// a run that blew up too (mujoco reset d)
+struct ControlView {
+  long step;
+  double time, dt;
+  const mjModel* m;
+  const mjData* d;
+  bool controlled;             // the controller ran (the robot had not fallen before)
+  bool checked;                // the solver check logged this period's qp (its time is not kept)
+  const ControlStep& control;  // the controller's step, or the passive one after a fall
+  double step_us;              // wall time of mj_step1 and mj_step2
+  double period_us;            // wall time of the whole period, the controller's included
+};
+
+// the state at `time` as mj_step2 left it (its kinematics and contact forces)
 struct StepView {
   long step;
   double time, dt;
   const mjModel* m;
   const mjData* d;
-  bool controlled;                   // the controller ran (the robot had not fallen before)
-  int controller;                    // the running one
-  const ReducedModel& model;         // its reduced model
-  const ControlStep& control;        // its step (the passive one after a fall): y, tau, ...
-  const Eigen::VectorXd& q_reduced;  // its reduced model's q under its own lqr (eq. 3)
-  const CapturePoint& capture;       // against the model's contact bodies
-  const FootForces& forces;          // on setup.foot_list
+  const Eigen::VectorXd& qpos;           // the state's positions (d->qpos is a step on)
+  bool controlled;                       // as in its ControlView
+  int controller;                        // the running one
+  const ReducedModel& model;             // its reduced model
+  const ControlStep& control;            // its step (the passive one after a fall): y, tau, ...
+  const Eigen::VectorXd& q_reduced;      // its reduced model's q under its own lqr (eq. 3)
+  const CapturePoint& capture;           // against the controller's soles
+  const FootForces& forces;              // on setup.foot_list
+  const std::vector<PushArrow>& pushes;  // the pushes acting
 };
 
 // a switch of controller, the new one to run from the next step
@@ -69,9 +92,21 @@ class Recorder {
  public:
   virtual ~Recorder() = default;
   virtual void Start(const RunStart& /*start*/, RunResult* /*result*/) {}
+  virtual void Control(const ControlView& /*period*/, RunResult* /*result*/) {}
   virtual void Step(const StepView& /*step*/, RunResult* /*result*/) {}
   virtual void Switch(const SwitchView& /*to*/, RunResult* /*result*/) {}
   virtual void End(const RunEnd& /*end*/, RunResult* /*result*/) {}
+};
+
+// a measurement: its recorder for a run and the fields of summary.json it fills
+class Measurement {
+ public:
+  virtual ~Measurement() = default;
+  // a new recorder for one run, or null: nothing to record (what the run records anyway)
+  virtual std::unique_ptr<Recorder> MakeRecorder() const { return nullptr; }
+  // its fields of summary.json
+  virtual void Summarise(const Scenario& /*scenario*/, const RunResult& /*result*/,
+                         nlohmann::json* /*summary*/) const {}
 };
 
 }  // namespace hbal

@@ -11,6 +11,7 @@
 
 #include "model/error.h"
 #include "scenario/expectation.h"
+#include "scenario/run_recorders.h"
 
 namespace hbal {
 namespace {
@@ -73,57 +74,15 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
     json["expectations"].push_back(
         {{"name", e.name}, {"value", e.value}, {"limit", e.limit}, {"passed", e.passed}});
   }
-  // each expectation's measurement (scenario/expectations/)
+  json["models"] = nlohmann::json::array();
+  for (const ReducedModel& model : result.models) json["models"].push_back(ModelSummary(model));
+  // what the run measured (run_recorders.h) and its expectations (scenario/expectations/)
+  for (const auto& measurement : RunMeasurements()) {
+    measurement->Summarise(scenario, result, &json);
+  }
   for (const auto& expectation : scenario.expect.all()) {
     expectation->Summarise(scenario, result, &json);
   }
-  json["joint_limits"] = nlohmann::json::array();
-  for (const JointLimitEvent& e : result.joint_limits) {
-    json["joint_limits"].push_back({{"joint", e.joint},
-                                    {"first_time", RoundedSeconds(e.first_time)},
-                                    {"seconds", RoundedSeconds(e.seconds)},
-                                    {"max_torque", e.max_torque}});
-  }
-  json["torque_max"] = {{"value", result.torque_max},
-                        {"actuator", result.torque_max_actuator},
-                        {"time", RoundedSeconds(result.torque_max_time)}};
-  json["pushes"] = nlohmann::json::array();
-  for (size_t i = 0; i < result.push_bounds.size(); ++i) {
-    const PushSpec& push = scenario.pushes[i];
-    const PushBound& bound = result.push_bounds[i];
-    nlohmann::json entry = {{"body", push.body},
-                            {"horizontal_force", bound.force},
-                            {"duration", RoundedSeconds(push.end - push.start)},
-                            {"ankle_bound_force", nullptr},
-                            {"ankle_bound_impulse", nullptr},
-                            {"fraction_of_bound", nullptr}};
-    if (bound.bound_force) {
-      entry["ankle_bound_force"] = *bound.bound_force;
-      entry["ankle_bound_impulse"] = *bound.bound_impulse;
-      entry["fraction_of_bound"] = bound.force / *bound.bound_force;
-    }
-    json["pushes"].push_back(entry);
-  }
-  json["solves"] = result.solves;
-  json["failed_solves"] = result.failed_solves;
-  // only with a controller: mpc (an lqr run's summary is unchanged)
-  if (result.mpc_solves > 0) {
-    json["mpc"] = {{"solves", result.mpc_solves},
-                   {"fallbacks", result.mpc_fallbacks},
-                   {"constrained", result.mpc_constrained}};
-  }
-  json["models"] = nlohmann::json::array();
-  for (const ReducedModel& model : result.models) json["models"].push_back(ModelSummary(model));
-  const RunTiming& t = result.timing;
-  json["timing"] = {{"control_us_median", t.control_us.Median()},
-                    {"control_us_p99", t.control_us.Quantile(0.99)},
-                    {"qp_us_median", t.qp_us.Median()},
-                    {"qp_us_p99", t.qp_us.Quantile(0.99)},
-                    {"qp_solver", result.solver},
-                    {"step_us_median", t.step_us.Median()},
-                    {"wall_seconds", t.wall_seconds},
-                    {"realtime_factor",
-                     t.wall_seconds > 0 ? result.simulated / t.wall_seconds : 0}};
   WriteFileAtomically(path, json.dump(2) + "\n");
 }
 

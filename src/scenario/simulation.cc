@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "control/balance_controller.h"
@@ -16,6 +17,7 @@
 #include "scenario/measurements.h"
 #include "scenario/poses.h"
 #include "scenario/recorder.h"
+#include "scenario/run_recorders.h"
 #include "scenario/run_setup.h"
 #include "scenario/solver_check.h"
 
@@ -71,208 +73,221 @@ std::unique_ptr<ReducedSimulation> StartReducedSimulation(const BalanceControlle
   return reduced;
 }
 
-// the largest |τ| applied, its actuator and time
-void RecordTorque(const mjModel* m, const Eigen::VectorXd& tau, double time, RunResult* result) {
-  int actuator = 0;
-  const double tau_max = tau.cwiseAbs().maxCoeff(&actuator);
-  if (tau_max > result->torque_max) {
-    result->torque_max = tau_max;
-    result->torque_max_actuator = ObjectName(m, mjOBJ_ACTUATOR, actuator, "actuator");
-    result->torque_max_time = time;
+// one run's loop: the robot's data, the running controller and its reduced model, the pushes,
+// the fall and the switches. what the run measures is its recorders'
+class Loop {
+ public:
+  Loop(const Scenario& scenario, RunSetup& setup, const RunCallbacks& callbacks, RunResult* result)
+      : scenario_(scenario),
+        setup_(setup),
+        callbacks_(callbacks),
+        result_(*result),
+        m_(setup.robot.model()),
+        data_(setup.robot.MakeData()),
+        d_(data_.get()),
+        dt_(m_->opt.timestep),
+        steps_(std::lround(scenario.duration / dt_)),
+        solver_check_(&MakeSolver, scenario.solver_check, dt_) {
+    const Robot& robot = setup.robot;
+    result_.timestep = dt_;
+    result_.models = setup.models;
+    result_.solver = scenario.controllers[0].solver;
+    const Eigen::VectorXd initial = InitialPose(scenario, robot);
+    {
+      MjDataPtr scratch = robot.MakeData();
+      result_.capture_omega =
+          ComputeSupportMargins(m_, scratch.get(), initial, setup.contact_sets[0]).lipm_omega;
+    }
+    mju_copy(d_->qpos, initial.data(), m_->nq);
+    mju_zero(d_->qvel, m_->nv);
+    mj_forward(m_, d_);
+    minimum_height_ = scenario.fall_height_fraction * d_->xpos[3 * setup.root_body + 2];
+    controller_ = &setup.controllers[0];
+    controller_->Reset(d_);
+    for (BalanceController& c : setup.controllers) c.set_qp_log(callbacks.qp_log);
+    reduced_ = StartReducedSimulation(*controller_, scenario.controllers[0], m_, d_);
   }
-}
+
+  long steps() const { return steps_; }
+  RunStart Start() const { return {scenario_, setup_, m_, d_, steps_, dt_}; }
+
+  // the controller's period from the state at d's time, then mj_step2; every other backend
+  // solves the period's qp again when the solver check is due
+  ControlView Control(long step) {
+    time_ = d_->time;
+    qpos_ = Eigen::Map<const Eigen::VectorXd>(d_->qpos, m_->nq);
+    model_ = &controller_->model();
+    const ControllerSpec& spec = scenario_.controllers[active_];
+    const auto start = std::chrono::steady_clock::now();
+    mj_step1(m_, d_);  // kinematics and velocities at `time`
+    const double step1_us = MicrosecondsSince(start);
+    // after a fall the controller is switched off and the robot is simulated passively
+    controlled_ = !result_.fell;
+    if (controlled_) {
+      controller_->set_contact_weights(spec.parameters.w_c * setup_.sequence->weight_scale());
+    }
+    const bool checked = controlled_ && solver_check_.Due(step);
+    if (checked && !callbacks_.qp_log) controller_->set_qp_log(&check_log_);
+    control_ = controlled_ ? controller_->Step(d_) : PassiveStep(m_, d_, *model_);
+    if (checked && !callbacks_.qp_log) controller_->set_qp_log(nullptr);
+    mju_copy(d_->ctrl, control_.tau.data(), m_->nu);
+    arrows_ = ApplyPushes(m_, d_, scenario_.pushes, setup_.push_bodies, time_);
+    const auto step2_start = std::chrono::steady_clock::now();
+    mj_step2(m_, d_);
+    const double step_us = step1_us + MicrosecondsSince(step2_start);
+    const double period_us = MicrosecondsSince(start);
+    if (checked) {
+      const std::vector<LoggedQp>& log = callbacks_.qp_log ? *callbacks_.qp_log : check_log_;
+      if (!log.empty()) solver_check_.Check(spec.solver, log.back());
+      check_log_.clear();
+    }
+    return {step, time_, dt_, m_, d_, controlled_, checked, control_, step_us, period_us};
+  }
+
+  // mujoco reset its data (the accelerations, positions or velocities blew up): a fall, and
+  // the end of the run
+  bool BlewUp() {
+    if (d_->warning[mjWARN_BADQACC].number == 0 && d_->warning[mjWARN_BADQPOS].number == 0 &&
+        d_->warning[mjWARN_BADQVEL].number == 0) {
+      return false;
+    }
+    if (!result_.fell) Fall("the simulation diverged");
+    result_.simulated = time_;
+    return true;
+  }
+
+  // the state at `time` (mj_step2 left its kinematics and contact forces): the capture point,
+  // the feet's forces; the running controller's reduced model runs one period on
+  StepView Measure(long step) {
+    q_reduced_ = reduced_->state().head(model_->k);
+    reduced_->Step();
+    capture_ = MeasureCapturePoint(m_, d_, controller_->surfaces(), result_.capture_omega);
+    forces_ = MeasureFootForces(m_, d_, setup_.foot_list);
+    return {step,    time_,   dt_,      m_,         d_,       qpos_,   controlled_,
+            active_, *model_, control_, q_reduced_, capture_, forces_, arrows_};
+  }
+
+  // whether the robot fell at the state measured (false: the simulation diverged, the run
+  // ends)
+  bool JudgeFall() {
+    const bool diverged = !Eigen::Map<const Eigen::VectorXd>(d_->qpos, m_->nq).allFinite();
+    if (!result_.fell) {
+      const std::string reason =
+          diverged ? "the simulation diverged"
+                   : FallReason(m_, d_, setup_.feet, setup_.root_body, minimum_height_);
+      if (!reason.empty()) Fall(reason);
+    }
+    result_.simulated = d_->time;
+    return !diverged;
+  }
+
+  // the switching rules judge the state at `time`; the next controller starts at the next
+  // step from the measured state (its observer at Ûᵀ(θ ⊖ θ₀), Ûᵀθ̇)
+  std::optional<SwitchView> Switch() {
+    if (result_.fell) return std::nullopt;
+    const std::vector<int>& feet = setup_.foot_list;
+    auto fz = [&](int body) {
+      return forces_.fz[std::find(feet.begin(), feet.end(), body) - feet.begin()];
+    };
+    ControllerSequence& sequence = *setup_.sequence;
+    if (!sequence.Update(time_, fz, JointErrorSquared(m_, model_->qpos0, d_))) {
+      return std::nullopt;
+    }
+    active_ = sequence.current();
+    controller_ = &setup_.controllers[active_];
+    controller_->Reset(d_);
+    reduced_ = StartReducedSimulation(*controller_, scenario_.controllers[active_], m_, d_);
+    return SwitchView{time_, active_, controller_->model()};
+  }
+
+  void Progress(long step) const {
+    if (callbacks_.on_progress && (step + 1) % progress_every_ == 0) {
+      callbacks_.on_progress(d_->time, scenario_.duration);
+    }
+  }
+
+  // the final state's kinematics and com, the switches made, the solver check's verdicts
+  RunEnd End() {
+    result_.switches = setup_.sequence->switches();
+    result_.solver_check = solver_check_.result();
+    if (result_.simulated > 0) {
+      mj_kinematics(m_, d_);
+      mj_comPos(m_, d_);
+    }
+    return {setup_, m_, d_, result_.simulated > 0, forces_};
+  }
+
+  const mjData* data() const { return d_; }
+  const std::vector<PushArrow>& arrows() const { return arrows_; }
+
+ private:
+  void Fall(const std::string& reason) {
+    result_.fell = true;
+    result_.fall_time = time_;
+    result_.fall_reason = reason;
+  }
+
+  const Scenario& scenario_;
+  RunSetup& setup_;
+  const RunCallbacks& callbacks_;
+  RunResult& result_;
+  const mjModel* m_;
+  MjDataPtr data_;
+  mjData* d_;
+  const double dt_;
+  const long steps_;
+  const int progress_every_ = std::max(1, static_cast<int>(std::lround(0.1 / dt_)));
+  double minimum_height_ = 0;
+  SolverCheck solver_check_;
+  std::vector<LoggedQp> check_log_;  // the checked step's problem, without callbacks.qp_log
+  int active_ = 0;
+  BalanceController* controller_ = nullptr;
+  // the running controller's reduced model under its lqr and observer, from the state it
+  // started at
+  std::unique_ptr<ReducedSimulation> reduced_;
+  // the period's
+  double time_ = 0;
+  Eigen::VectorXd qpos_;
+  const ReducedModel* model_ = nullptr;
+  bool controlled_ = false;
+  ControlStep control_;
+  std::vector<PushArrow> arrows_;
+  Eigen::VectorXd q_reduced_;
+  CapturePoint capture_;
+  FootForces forces_;
+};
 
 }  // namespace
 
 RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
   RunSetup setup = BuildRunSetup(scenario);
-  const Robot& robot = setup.robot;
-  const mjModel* m = robot.model();
-  const double dt = m->opt.timestep;
-  const std::vector<int>& foot_list = setup.foot_list;
-  ControllerSequence& sequence = *setup.sequence;
-  std::vector<BalanceController>& controllers = setup.controllers;
-
   RunResult result;
-  result.timestep = dt;
-  result.models = setup.models;
-  MjDataPtr data = robot.MakeData();
-  mjData* d = data.get();
-  const Eigen::VectorXd initial = InitialPose(scenario, robot);
-  result.push_bounds =
-      PushBounds(robot, initial, setup.contact_sets[0], scenario.pushes, setup.push_bodies);
-  {
-    MjDataPtr scratch = robot.MakeData();
-    result.capture_omega =
-        ComputeSupportMargins(m, scratch.get(), initial, setup.contact_sets[0]).lipm_omega;
-  }
-  mju_copy(d->qpos, initial.data(), m->nq);
-  mju_zero(d->qvel, m->nv);
-  mj_forward(m, d);
-  const double minimum_height =
-      scenario.fall_height_fraction * d->xpos[3 * setup.root_body + 2];
-
-  int active = 0;
-  BalanceController* controller = &controllers[0];
-  controller->Reset(d);
-  for (BalanceController& c : controllers) c.set_qp_log(callbacks.qp_log);
-  SolverCheck solver_check(&MakeSolver, scenario.solver_check, dt);
-  std::vector<LoggedQp> check_log;  // the checked step's problem, without callbacks.qp_log
-  // each controller's reduced model under its lqr and observer, from the state it starts at
-  std::unique_ptr<ReducedSimulation> reduced =
-      StartReducedSimulation(*controller, scenario.controllers[0], m, d);
-  result.solver = scenario.controllers[0].solver;
-
-  Trajectory& trajectory = result.trajectory;
-  trajectory.columns = TrajectoryColumns(robot, setup.k_max, foot_list);
-  if (callbacks.on_columns) callbacks.on_columns(trajectory.columns);
-  const long steps = std::lround(scenario.duration / dt);
-  const int progress_every = std::max(1, static_cast<int>(std::lround(0.1 / dt)));
-  // every expectation's measurement
+  Loop loop(scenario, setup, callbacks, &result);
+  // the run's own measurements, the expectations', the trajectory
   std::vector<std::unique_ptr<Recorder>> recorders;
-  for (const auto& expectation : scenario.expect.all()) {
-    if (std::unique_ptr<Recorder> recorder = expectation->MakeRecorder()) {
-      recorders.push_back(std::move(recorder));
-    }
-  }
-  for (auto& recorder : recorders) recorder->Start({scenario, setup, m, d, steps, dt}, &result);
-  if (callbacks.keep_trajectory) trajectory.rows.reserve(steps);
-  double wall_us = 0;
-  FootForces forces;
+  auto add = [&](std::unique_ptr<Recorder> recorder) {
+    if (recorder) recorders.push_back(std::move(recorder));
+  };
+  for (const auto& measurement : RunMeasurements()) add(measurement->MakeRecorder());
+  for (const auto& expectation : scenario.expect.all()) add(expectation->MakeRecorder());
+  add(MakeTrajectoryRecorder(callbacks));
 
-  const std::vector<int> hinges = HingeJoints(m);
-  std::vector<double> theta(hinges.size());
-  for (long step = 0; step < steps; ++step) {
-    const double time = d->time;
-    for (size_t j = 0; j < hinges.size(); ++j) theta[j] = d->qpos[m->jnt_qposadr[hinges[j]]];
-    const ReducedModel& model = controller->model();
-    const ControllerSpec& spec = scenario.controllers[active];
-    auto start = std::chrono::steady_clock::now();
-    mj_step1(m, d);  // kinematics and velocities at `time`
-    const double step1_us = MicrosecondsSince(start);
-    // after a fall the controller is switched off and the robot is simulated passively
-    const bool controlled = !result.fell;
-    if (controlled) {
-      controller->set_contact_weights(spec.parameters.w_c * sequence.weight_scale());
+  for (auto& recorder : recorders) recorder->Start(loop.Start(), &result);
+  for (long step = 0; step < loop.steps(); ++step) {
+    const ControlView period = loop.Control(step);
+    for (auto& recorder : recorders) recorder->Control(period, &result);
+    if (loop.BlewUp()) break;
+    const StepView state = loop.Measure(step);
+    for (auto& recorder : recorders) recorder->Step(state, &result);
+    if (callbacks.on_step) callbacks.on_step(state.time, state.m, state.d, loop.arrows());
+    if (!loop.JudgeFall()) break;
+    if (const std::optional<SwitchView> to = loop.Switch()) {
+      for (auto& recorder : recorders) recorder->Switch(*to, &result);
     }
-    const bool checked = controlled && solver_check.Due(step);
-    if (checked && !callbacks.qp_log) controller->set_qp_log(&check_log);
-    ControlStep control = controlled ? controller->Step(d) : PassiveStep(m, d, model);
-    if (checked && !callbacks.qp_log) controller->set_qp_log(nullptr);
-    mju_copy(d->ctrl, control.tau.data(), m->nu);
-    std::vector<PushArrow> arrows =
-        ApplyPushes(m, d, scenario.pushes, setup.push_bodies, time);
-    auto step2_start = std::chrono::steady_clock::now();
-    mj_step2(m, d);
-    result.timing.step_us.Add(step1_us + MicrosecondsSince(step2_start));
-    if (controlled) {
-      // a logged step also formulates the full qp: not timed
-      if (!checked) {
-        result.timing.control_us.Add(control.total_us);
-        result.timing.qp_us.Add(control.qp_us);
-      }
-      ++result.solves;
-    }
-    wall_us += MicrosecondsSince(start);
-    if (controlled) {
-      RecordJointLimits(m, d, time, dt, &result.joint_limits);
-      RecordTorque(m, control.tau, time, &result);
-    }
-    if (checked) {
-      const std::vector<LoggedQp>& log = callbacks.qp_log ? *callbacks.qp_log : check_log;
-      if (!log.empty()) solver_check.Check(spec.solver, log.back());
-      check_log.clear();
-    }
-    // mujoco resets mjData when the accelerations, positions or velocities blow up: the run
-    // ends there
-    if (d->warning[mjWARN_BADQACC].number > 0 || d->warning[mjWARN_BADQPOS].number > 0 ||
-        d->warning[mjWARN_BADQVEL].number > 0) {
-      if (!result.fell) {
-        result.fell = true;
-        result.fall_time = time;
-        result.fall_reason = "the simulation diverged";
-      }
-      result.simulated = time;
-      break;
-    }
-
-    // the record of `time`: mj_step2 left the kinematics and contact forces of that state.
-    // the running controller's reduced model runs one period on
-    RowInputs row;
-    row.q_reduced = reduced->state().head(model.k);
-    reduced->Step();
-    const CapturePoint capture =
-        MeasureCapturePoint(m, d, controller->surfaces(), result.capture_omega);
-    forces = MeasureFootForces(m, d, foot_list);
-    row.time = time;
-    row.controller = active;
-    row.controlled = controlled;
-    row.control = &control;
-    row.contacts = &model.contact_bodies;
-    row.capture_point = capture.xi;
-    row.forces = &forces;
-    for (const PushArrow& arrow : arrows) row.push += arrow.force;
-    row.theta = &theta;
-    std::vector<double> values = TrajectoryRow(d, setup.root_body, setup.k_max, foot_list, row);
-    if (callbacks.on_row) callbacks.on_row(values);
-    if (callbacks.keep_trajectory) trajectory.rows.push_back(std::move(values));
-
-    const StepView view{step,  time,    dt,           m,       d,     controlled,
-                        active, model, control, row.q_reduced, capture, forces};
-    for (auto& recorder : recorders) recorder->Step(view, &result);
-    if (callbacks.on_step) callbacks.on_step(time, m, d, arrows);
-
-    const bool diverged = !Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq).allFinite();
-    if (!result.fell) {
-      std::string reason = diverged
-                               ? "the simulation diverged"
-                               : FallReason(m, d, setup.feet, setup.root_body, minimum_height);
-      if (!reason.empty()) {
-        result.fell = true;
-        result.fall_time = time;
-        result.fall_reason = reason;
-      }
-    }
-    result.simulated = d->time;
-    if (diverged) break;
-    // the switching rules judge the state at `time`; the next controller starts at the next
-    // step from the measured state (its observer at Ûᵀ(θ ⊖ θ₀), Ûᵀθ̇)
-    if (!result.fell) {
-      auto fz = [&](int body) {
-        auto it = std::find(foot_list.begin(), foot_list.end(), body);
-        return forces.fz[it - foot_list.begin()];
-      };
-      if (sequence.Update(time, fz, JointErrorSquared(m, model.qpos0, d))) {
-        active = sequence.current();
-        controller = &controllers[active];
-        controller->Reset(d);
-        reduced = StartReducedSimulation(*controller, scenario.controllers[active], m, d);
-        for (auto& recorder : recorders) {
-          recorder->Switch({time, active, controller->model()}, &result);
-        }
-      }
-    }
-    if (callbacks.on_progress && (step + 1) % progress_every == 0) {
-      callbacks.on_progress(d->time, scenario.duration);
-    }
+    loop.Progress(step);
   }
-  result.switches = sequence.switches();
-  for (const BalanceController& c : controllers) result.failed_solves += c.failed_solves();
-  for (const BalanceController& c : controllers) {
-    if (c.mpc()) result.mpc_solves += c.mpc()->solves();
-    if (c.mpc()) result.mpc_constrained += c.mpc()->constrained();
-    result.mpc_fallbacks += c.mpc_fallbacks();
-  }
-  // the end against the last controller's nominal pose
-  if (result.simulated > 0) {
-    mj_kinematics(m, d);
-    mj_comPos(m, d);
-  }
-  for (auto& recorder : recorders) {
-    recorder->End({setup, m, d, result.simulated > 0, forces}, &result);
-  }
-  result.timing.wall_seconds = wall_us * 1e-6;
-  result.solver_check = solver_check.result();
+  const RunEnd end = loop.End();
+  for (auto& recorder : recorders) recorder->End(end, &result);
   return result;
 }
 
