@@ -6,11 +6,9 @@
 #include "control/dual_method.h"
 #include "control/null_space_qp.h"
 #include "control/qp.h"
-#include "control/qp_linear_algebra.h"
 
 namespace hbal {
 
-using internal::Cholesky;
 using internal::DualMethod;
 using internal::NullSpaceQp;
 
@@ -62,19 +60,16 @@ QpSolution ActiveSetQpSolver::Solve(const QuadraticProgram& qp) {
   problem.Reduce(qp);
 
   // the reduced hessian must be positive definite, with no pivot lost to rounding
-  if (!problem.Condense() || !Cholesky(&problem.S)) return solution;
-  dual.Start(problem.S, problem.a_s, &problem.c_touched, &problem.d);
+  if (!problem.Condense()) return solution;
+  dual.Start(problem.hessian_factor(), problem.gradient(), &problem.rows(), &problem.bounds());
   if (warm) {
     for (int id : warm_ids) {
-      if (id >= 0 && id < static_cast<int>(problem.row_of_id.size()) &&
-          problem.row_of_id[id] >= 0) {
-        dual.Force(problem.row_of_id[id]);
-      }
+      if (problem.row_of_id(id) >= 0) dual.Force(problem.row_of_id(id));
     }
-    dual.Settle(problem.a_s);
+    dual.Settle(problem.gradient());
   }
-  const DualMethod::Result result =
-      dual.Run(problem.weight, 0.5 * tolerance, options_.max_iterations, &solution.iterations);
+  const DualMethod::Result result = dual.Run(problem.row_weights(), 0.5 * tolerance,
+                                             options_.max_iterations, &solution.iterations);
   if (result == DualMethod::Result::kInfeasible) {
     solution.status = QpStatus::kInfeasible;
     return solution;
@@ -91,7 +86,7 @@ QpSolution ActiveSetQpSolver::Solve(const QuadraticProgram& qp) {
   lower_multipliers_.setZero(n);
   upper_multipliers_.setZero(n);
   for (int k = 0; k < dual.active_count(); ++k) {
-    const int id = problem.ids[dual.active(k)];
+    const int id = problem.id_of_row(dual.active(k));
     const double u = dual.multiplier(k);
     if (id < m_in) {
       inequality_multipliers_[id] = u;

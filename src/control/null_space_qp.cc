@@ -26,17 +26,17 @@ bool NullSpaceQp::Eliminate(const QuadraticProgram& qp, double tolerance) {
   const int n = qp.variables();
   const int m = static_cast<int>(qp.A_eq.rows());
   const MatrixXd& A = qp.A_eq;
-  constrained.assign(n, 0);
+  constrained_.assign(n, 0);
   for (int v = 0; v < n; ++v) {
-    constrained[v] = std::isfinite(qp.lower[v]) || std::isfinite(qp.upper[v]) ||
-                     (qp.A_in.rows() > 0 && !qp.A_in.col(v).isZero(0));
+    constrained_[v] = std::isfinite(qp.lower[v]) || std::isfinite(qp.upper[v]) ||
+                      (qp.A_in.rows() > 0 && !qp.A_in.col(v).isZero(0));
   }
   // column singletons take their rows, in column order
-  singleton_row.assign(n, -1);
-  row_taken.assign(m, 0);
+  singleton_row_.assign(n, -1);
+  row_taken_.assign(m, 0);
   if (m > 0) {
-    row_max.setZero(m);
-    for (int c = 0; c < n; ++c) row_max = row_max.cwiseMax(A.col(c).cwiseAbs());
+    row_max_.setZero(m);
+    for (int c = 0; c < n; ++c) row_max_ = row_max_.cwiseMax(A.col(c).cwiseAbs());
     for (int c = 0; c < n; ++c) {
       int count = 0, row = -1;
       const double* column = A.col(c).data();
@@ -46,165 +46,165 @@ bool NullSpaceQp::Eliminate(const QuadraticProgram& qp, double tolerance) {
           row = r;
         }
       }
-      if (count == 1 && !row_taken[row] &&
-          std::abs(column[row]) >= kSingletonPivot * row_max[row]) {
-        singleton_row[c] = row;
-        row_taken[row] = 1;
+      if (count == 1 && !row_taken_[row] &&
+          std::abs(column[row]) >= kSingletonPivot * row_max_[row]) {
+        singleton_row_[c] = row;
+        row_taken_[row] = 1;
       }
     }
   }
-  columns_left.clear();
-  singles.clear();
-  for (int c = 0; c < n; ++c) (singleton_row[c] < 0 ? columns_left : singles).push_back(c);
-  rows_left.clear();
+  columns_left_.clear();
+  singles_.clear();
+  for (int c = 0; c < n; ++c) (singleton_row_[c] < 0 ? columns_left_ : singles_).push_back(c);
+  rows_left_.clear();
   for (int r = 0; r < m; ++r) {
-    if (!row_taken[r]) rows_left.push_back(r);
+    if (!row_taken_[r]) rows_left_.push_back(r);
   }
-  const int nv = static_cast<int>(columns_left.size());
-  singletons = static_cast<int>(singles.size());
+  const int nv = static_cast<int>(columns_left_.size());
+  singletons_ = static_cast<int>(singles_.size());
 
   // the rows left: P A Q = L U, kernel Q [−U₁₁⁻¹U₁₂; I], x_p = Q [U₁₁⁻¹L₁₁⁻¹(P b)₁; 0]
-  order.clear();
-  basic = 0;
-  RowMatrix& z_basic = z_of[1];
-  if (!rows_left.empty() && nv > 0) {
-    rest = A(rows_left, columns_left);
-    avoid.resize(nv);
-    for (int k = 0; k < nv; ++k) avoid[k] = constrained[columns_left[k]];
-    basic = RowPivotingLu(&rest, avoid, &row_of, &column_of);
-    for (int k = basic; k < nv; ++k) order.push_back(columns_left[column_of[k]]);
-    for (int k = 0; k < basic; ++k) order.push_back(columns_left[column_of[k]]);
-    const auto U11 = rest.topLeftCorner(basic, basic).triangularView<Eigen::Upper>();
-    z_basic = -rest.block(0, basic, basic, nv - basic);
+  order_.clear();
+  basic_ = 0;
+  RowMatrix& z_basic = z_of_[1];
+  if (!rows_left_.empty() && nv > 0) {
+    lu_ = A(rows_left_, columns_left_);
+    avoid_.resize(nv);
+    for (int k = 0; k < nv; ++k) avoid_[k] = constrained_[columns_left_[k]];
+    basic_ = RowPivotingLu(&lu_, avoid_, &lu_row_of_, &lu_column_of_);
+    for (int k = basic_; k < nv; ++k) order_.push_back(columns_left_[lu_column_of_[k]]);
+    for (int k = 0; k < basic_; ++k) order_.push_back(columns_left_[lu_column_of_[k]]);
+    const auto U11 = lu_.topLeftCorner(basic_, basic_).triangularView<Eigen::Upper>();
+    z_basic = -lu_.block(0, basic_, basic_, nv - basic_);
     U11.solveInPlace(z_basic);
-    scratch.resize(basic);
-    for (int i = 0; i < basic; ++i) scratch[i] = qp.b_eq[rows_left[row_of[i]]];
-    rest.topLeftCorner(basic, basic).triangularView<Eigen::UnitLower>().solveInPlace(scratch);
-    U11.solveInPlace(scratch);
+    scratch_.resize(basic_);
+    for (int i = 0; i < basic_; ++i) scratch_[i] = qp.b_eq[rows_left_[lu_row_of_[i]]];
+    lu_.topLeftCorner(basic_, basic_).triangularView<Eigen::UnitLower>().solveInPlace(scratch_);
+    U11.solveInPlace(scratch_);
   } else {
-    order = columns_left;
+    order_ = columns_left_;
     z_basic.resize(0, nv);
-    scratch.resize(0);
+    scratch_.resize(0);
   }
-  free = nv - basic;
-  order.insert(order.end(), singles.begin(), singles.end());
-  size[0] = free;
-  size[1] = basic;
-  size[2] = singletons;
-  offset[0] = 0;
-  offset[1] = free;
-  offset[2] = free + basic;
-  position.resize(n);
-  group.resize(n);
-  for (int b = 0; b < 3; ++b) block_index[b].clear();
+  free_ = nv - basic_;
+  order_.insert(order_.end(), singles_.begin(), singles_.end());
+  size_[0] = free_;
+  size_[1] = basic_;
+  size_[2] = singletons_;
+  offset_[0] = 0;
+  offset_[1] = free_;
+  offset_[2] = free_ + basic_;
+  position_.resize(n);
+  group_.resize(n);
+  for (int b = 0; b < 3; ++b) block_index_[b].clear();
   for (int k = 0; k < n; ++k) {
-    const int b = k < free ? 0 : k < free + basic ? 1 : 2;
-    position[order[k]] = k;
-    group[order[k]] = b;
-    block_index[b].push_back(order[k]);
+    const int b = k < free_ ? 0 : k < free_ + basic_ ? 1 : 2;
+    position_[order_[k]] = k;
+    group_[order_[k]] = b;
+    block_index_[b].push_back(order_[k]);
   }
 
   // every singleton from its row: x_E = t + T_F x_F + T_B x_B
-  t_free.resize(singletons, free);
-  t_basic.resize(singletons, basic);
-  t.resize(singletons);
-  for (int e = 0; e < singletons; ++e) {
-    const int j = singles[e], r = singleton_row[j];
+  t_free_.resize(singletons_, free_);
+  t_basic_.resize(singletons_, basic_);
+  t_.resize(singletons_);
+  for (int e = 0; e < singletons_; ++e) {
+    const int j = singles_[e], r = singleton_row_[j];
     const double pivot = A(r, j);
-    t[e] = qp.b_eq[r] / pivot;
-    for (int k = 0; k < free; ++k) t_free(e, k) = -A(r, order[k]) / pivot;
-    for (int k = 0; k < basic; ++k) t_basic(e, k) = -A(r, order[free + k]) / pivot;
+    t_[e] = qp.b_eq[r] / pivot;
+    for (int k = 0; k < free_; ++k) t_free_(e, k) = -A(r, order_[k]) / pivot;
+    for (int k = 0; k < basic_; ++k) t_basic_(e, k) = -A(r, order_[free_ + k]) / pivot;
   }
-  have_z_single = false;
-  xp.setZero(n);
-  xp.segment(free, basic) = scratch;
-  xp.tail(singletons) = t;
-  if (basic > 0 && singletons > 0) xp.tail(singletons).noalias() += t_basic * scratch;
+  have_singleton_rows_ = false;
+  xp_.setZero(n);
+  xp_.segment(free_, basic_) = scratch_;
+  xp_.tail(singletons_) = t_;
+  if (basic_ > 0 && singletons_ > 0) xp_.tail(singletons_).noalias() += t_basic_ * scratch_;
 
   // inconsistent equalities: x_p misses them
   if (m == 0) return true;
-  scratch.setZero(free);
-  ExpandReduced(scratch, &x_full);
-  return (A * x_full - qp.b_eq).cwiseAbs().maxCoeff() <= tolerance;
+  scratch_.setZero(free_);
+  ExpandReduced(scratch_, &x_full_);
+  return (A * x_full_ - qp.b_eq).cwiseAbs().maxCoeff() <= tolerance;
 }
 
 const RowMatrix& NullSpaceQp::SingletonRows() {
-  if (!have_z_single) {
-    z_of[2] = t_free;
-    if (basic > 0 && singletons > 0) AddProduct(t_basic, z_of[1], &z_of[2]);
-    have_z_single = true;
+  if (!have_singleton_rows_) {
+    z_of_[2] = t_free_;
+    if (basic_ > 0 && singletons_ > 0) AddProduct(t_basic_, z_of_[1], &z_of_[2]);
+    have_singleton_rows_ = true;
   }
-  return z_of[2];
+  return z_of_[2];
 }
 
 void NullSpaceQp::AddCongruence(int x) {
   int rank = 0;
-  if (diagonal[x] && h_diagonal[x].minCoeff() >= 0) {
-    wz = h_diagonal[x].cwiseSqrt().asDiagonal() * (x == 1 ? z_of[1] : SingletonRows());
-  } else if (diagonal[x]) {
+  if (diagonal_[x] && h_diagonal_[x].minCoeff() >= 0) {
+    wz_ = h_diagonal_[x].cwiseSqrt().asDiagonal() * (x == 1 ? z_of_[1] : SingletonRows());
+  } else if (diagonal_[x]) {
     // not semidefinite: the plain congruence (the cholesky of G will tell)
-    const RowMatrix& z = x == 1 ? z_of[1] : SingletonRows();
-    hz = h_diagonal[x].asDiagonal() * z;
-    G.noalias() += z.transpose() * hz;
+    const RowMatrix& z = x == 1 ? z_of_[1] : SingletonRows();
+    hz_ = h_diagonal_[x].asDiagonal() * z;
+    reduced_hessian_.noalias() += z.transpose() * hz_;
     return;
-  } else if (SemidefiniteFactor(h_block[x][x], &left, &factor, &rank)) {
+  } else if (SemidefiniteFactor(h_block_[x][x], &factor_diagonal_, &factor_, &rank)) {
     // W Z_E = W T_F + (W T_B) Z_B saves forming Z_E when W has few rows
-    const auto W = factor.topRows(rank);
-    if (x == 1 || have_z_single) {
-      wz.noalias() = W * z_of[x];
+    const auto W = factor_.topRows(rank);
+    if (x == 1 || have_singleton_rows_) {
+      wz_.noalias() = W * z_of_[x];
     } else {
-      wz.noalias() = W * t_free;
-      if (basic > 0) {
-        wt.noalias() = W * t_basic;
-        wz.noalias() += wt * z_of[1];
+      wz_.noalias() = W * t_free_;
+      if (basic_ > 0) {
+        wt_.noalias() = W * t_basic_;
+        wz_.noalias() += wt_ * z_of_[1];
       }
     }
   } else {
     // not semidefinite: the plain congruence (the cholesky of G will tell)
-    const RowMatrix& z = x == 1 ? z_of[1] : SingletonRows();
-    hz.noalias() = h_block[x][x] * z;
-    G.noalias() += z.transpose() * hz;
+    const RowMatrix& z = x == 1 ? z_of_[1] : SingletonRows();
+    hz_.noalias() = h_block_[x][x] * z;
+    reduced_hessian_.noalias() += z.transpose() * hz_;
     return;
   }
-  G.selfadjointView<Eigen::Lower>().rankUpdate(wz.transpose());
+  reduced_hessian_.selfadjointView<Eigen::Lower>().rankUpdate(wz_.transpose());
 }
 
 void NullSpaceQp::Reduce(const QuadraticProgram& qp) {
   const int n = qp.variables();
   // which blocks of H are nonzero (and which diagonal blocks are diagonal), then those blocks
   // of (H + Hᵀ)/2; a column with nothing off its diagonal needs no entry by entry look
-  for (auto& row : nonzero) std::fill(row, row + 3, false);
-  std::fill(diagonal, diagonal + 3, true);
+  for (auto& row : nonzero_) std::fill(row, row + 3, false);
+  std::fill(diagonal_, diagonal_ + 3, true);
   for (int j = 0; j < n; ++j) {
     const auto column = qp.H.col(j);
-    const int gj = group[j];
+    const int gj = group_[j];
     const double off = std::max(j > 0 ? column.head(j).cwiseAbs().maxCoeff() : 0.0,
                                 j + 1 < n ? column.tail(n - j - 1).cwiseAbs().maxCoeff() : 0.0);
     if (off == 0) {
-      if (column[j] != 0) nonzero[gj][gj] = true;
+      if (column[j] != 0) nonzero_[gj][gj] = true;
       continue;
     }
     for (int i = 0; i < n; ++i) {
       if (column[i] == 0) continue;
-      const int gi = group[i];
-      nonzero[gi][gj] = nonzero[gj][gi] = true;
-      if (gi == gj && i != j) diagonal[gj] = false;
+      const int gi = group_[i];
+      nonzero_[gi][gj] = nonzero_[gj][gi] = true;
+      if (gi == gj && i != j) diagonal_[gj] = false;
     }
   }
   for (int x = 0; x < 3; ++x) {
     for (int y = x; y < 3; ++y) {
-      if (size[x] == 0 || size[y] == 0) nonzero[x][y] = nonzero[y][x] = false;
-      if (!nonzero[x][y]) continue;
-      if (x == y && diagonal[x]) {
-        h_diagonal[x] = qp.H.diagonal()(block_index[x]);
+      if (size_[x] == 0 || size_[y] == 0) nonzero_[x][y] = nonzero_[y][x] = false;
+      if (!nonzero_[x][y]) continue;
+      if (x == y && diagonal_[x]) {
+        h_diagonal_[x] = qp.H.diagonal()(block_index_[x]);
         continue;
       }
-      MatrixXd& h = h_block[x][y];
-      h.resize(size[x], size[y]);
-      for (int c = 0; c < size[y]; ++c) {
-        const int vc = block_index[y][c];
-        for (int r = 0; r < size[x]; ++r) {
-          const int vr = block_index[x][r];
+      MatrixXd& h = h_block_[x][y];
+      h.resize(size_[x], size_[y]);
+      for (int c = 0; c < size_[y]; ++c) {
+        const int vc = block_index_[y][c];
+        for (int r = 0; r < size_[x]; ++r) {
+          const int vr = block_index_[x][r];
           h(r, c) = 0.5 * (qp.H(vr, vc) + qp.H(vc, vr));
         }
       }
@@ -212,47 +212,47 @@ void NullSpaceQp::Reduce(const QuadraticProgram& qp) {
   }
 
   // G = Σ_x Z_xᵀ H_xx Z_x + Σ_{x<y} (Z_xᵀ H_xy Z_y + its transpose), Z_F = I; lower triangle
-  G.setZero(free, free);
-  if (nonzero[0][0] && diagonal[0]) G.diagonal() = h_diagonal[0];
-  if (nonzero[0][0] && !diagonal[0]) G = h_block[0][0];
+  reduced_hessian_.setZero(free_, free_);
+  if (nonzero_[0][0] && diagonal_[0]) reduced_hessian_.diagonal() = h_diagonal_[0];
+  if (nonzero_[0][0] && !diagonal_[0]) reduced_hessian_ = h_block_[0][0];
   for (int x = 1; x < 3; ++x) {
-    if (nonzero[x][x]) AddCongruence(x);
+    if (nonzero_[x][x]) AddCongruence(x);
   }
   for (int x = 0; x < 3; ++x) {
     for (int y = x + 1; y < 3; ++y) {
-      if (!nonzero[x][y]) continue;
-      hz.setZero(size[x], free);
-      AddProduct(h_block[x][y], y == 1 ? z_of[1] : SingletonRows(), &hz);
+      if (!nonzero_[x][y]) continue;
+      hz_.setZero(size_[x], free_);
+      AddProduct(h_block_[x][y], y == 1 ? z_of_[1] : SingletonRows(), &hz_);
       if (x == 0) {
-        cross = hz;
+        cross_ = hz_;
       } else {
-        cross.noalias() = z_of[1].transpose() * hz;  // x = 1 < y
+        cross_.noalias() = z_of_[1].transpose() * hz_;  // x = 1 < y
       }
-      G += cross + cross.transpose();
+      reduced_hessian_ += cross_ + cross_.transpose();
     }
   }
   // a = Σ_x Z_xᵀ y_x with y_x = g_x + Σ_y H_xy x_p,y (x_p is zero on F)
   for (int x = 0; x < 3; ++x) {
-    y[x] = qp.g(block_index[x]);
+    y_[x] = qp.g(block_index_[x]);
     for (int b = 1; b < 3; ++b) {
-      if (!nonzero[x][b]) continue;
-      const auto xp_b = xp.segment(offset[b], size[b]);
-      if (x == b && diagonal[b]) {
-        y[x] += h_diagonal[b].cwiseProduct(xp_b);
+      if (!nonzero_[x][b]) continue;
+      const auto xp_b = xp_.segment(offset_[b], size_[b]);
+      if (x == b && diagonal_[b]) {
+        y_[x] += h_diagonal_[b].cwiseProduct(xp_b);
       } else if (x <= b) {
-        y[x].noalias() += h_block[x][b] * xp_b;
+        y_[x].noalias() += h_block_[x][b] * xp_b;
       } else {
-        y[x].noalias() += h_block[b][x].transpose() * xp_b;
+        y_[x].noalias() += h_block_[b][x].transpose() * xp_b;
       }
     }
   }
   // Z_Eᵀy_E = T_Fᵀy_E + Z_Bᵀ(T_Bᵀy_E)
-  a = y[0];
-  if (singletons > 0) {
-    a.noalias() += t_free.transpose() * y[2];
-    if (basic > 0) y[1].noalias() += t_basic.transpose() * y[2];
+  reduced_gradient_ = y_[0];
+  if (singletons_ > 0) {
+    reduced_gradient_.noalias() += t_free_.transpose() * y_[2];
+    if (basic_ > 0) y_[1].noalias() += t_basic_.transpose() * y_[2];
   }
-  if (basic > 0) a.noalias() += z_of[1].transpose() * y[1];
+  if (basic_ > 0) reduced_gradient_.noalias() += z_of_[1].transpose() * y_[1];
   AddInequalities(qp);
 }
 
@@ -261,19 +261,19 @@ void NullSpaceQp::AddInequalities(const QuadraticProgram& qp) {
   const int m_in = static_cast<int>(qp.A_in.rows());
   int rows = m_in;
   for (int i = 0; i < n; ++i) rows += std::isfinite(qp.lower[i]) + std::isfinite(qp.upper[i]);
-  C.resize(rows, free);
-  d.resize(rows);
-  weight.resize(rows);
-  ids.resize(rows);
-  row_of_id.assign(m_in + 2 * n, -1);
+  inequality_rows_.resize(rows, free_);
+  bounds_.resize(rows);
+  row_weights_.resize(rows);
+  ids_.resize(rows);
+  row_of_id_.assign(m_in + 2 * n, -1);
 
   // A_in Z ≥ b_in − A_in x_p, over the nonzeros of A_in
   if (m_in > 0) {
-    auto top = C.topRows(m_in);
+    auto top = inequality_rows_.topRows(m_in);
     top.setZero();
-    d.head(m_in) = qp.b_in;
+    bounds_.head(m_in) = qp.b_in;
     for (int v = 0; v < n; ++v) {
-      const int k = position[v], b = group[v];
+      const int k = position_[v], b = group_[v];
       const double* column = qp.A_in.col(v).data();
       for (int j = 0; j < m_in; ++j) {
         const double value = column[j];
@@ -281,15 +281,15 @@ void NullSpaceQp::AddInequalities(const QuadraticProgram& qp) {
         if (b == 0) {
           top(j, k) += value;
         } else {
-          top.row(j) += value * (b == 1 ? z_of[1] : SingletonRows()).row(k - offset[b]);
-          d[j] -= value * xp[k];
+          top.row(j) += value * (b == 1 ? z_of_[1] : SingletonRows()).row(k - offset_[b]);
+          bounds_[j] -= value * xp_[k];
         }
       }
     }
-    weight.head(m_in) = qp.A_in.rowwise().norm();
+    row_weights_.head(m_in) = qp.A_in.rowwise().norm();
     for (int j = 0; j < m_in; ++j) {
-      weight[j] = weight[j] > 0 ? 1 / weight[j] : 1;
-      ids[j] = row_of_id[j] = j;
+      row_weights_[j] = row_weights_[j] > 0 ? 1 / row_weights_[j] : 1;
+      ids_[j] = row_of_id_[j] = j;
     }
   }
   // Z_i ≥ l_i − x_p,i and −Z_i ≥ x_p,i − u_i
@@ -299,71 +299,77 @@ void NullSpaceQp::AddInequalities(const QuadraticProgram& qp) {
     for (int i = 0; i < n; ++i) {
       const double bound = side == 0 ? qp.lower[i] : qp.upper[i];
       if (!std::isfinite(bound)) continue;
-      const int k = position[i], b = group[i];
+      const int k = position_[i], b = group_[i];
       if (b == 0) {
-        C.row(row).setZero();
-        C(row, k) = sign;
+        inequality_rows_.row(row).setZero();
+        inequality_rows_(row, k) = sign;
       } else {
-        C.row(row) = sign * (b == 1 ? z_of[1] : SingletonRows()).row(k - offset[b]);
+        inequality_rows_.row(row) =
+            sign * (b == 1 ? z_of_[1] : SingletonRows()).row(k - offset_[b]);
       }
-      d[row] = sign * (bound - xp[k]);
-      weight[row] = 1;
-      ids[row] = m_in + side * n + i;
-      row_of_id[ids[row]] = row;
+      bounds_[row] = sign * (bound - xp_[k]);
+      row_weights_[row] = 1;
+      ids_[row] = m_in + side * n + i;
+      row_of_id_[ids_[row]] = row;
       ++row;
     }
   }
 }
 
-bool NullSpaceQp::Condense() {
-  untouched.clear();
-  touched.clear();
-  for (int j = 0; j < free; ++j) (C.col(j).isZero(0) ? untouched : touched).push_back(j);
-  c_touched = C(Eigen::all, touched);
-  G.triangularView<Eigen::StrictlyUpper>() = G.transpose();
-  S = G(touched, touched);
-  a_s = a(touched);
-  if (untouched.empty()) return true;
+bool NullSpaceQp::Condense() { return MinimiseUntouched() && Cholesky(&schur_); }
+
+bool NullSpaceQp::MinimiseUntouched() {
+  untouched_.clear();
+  touched_.clear();
+  for (int j = 0; j < free_; ++j)
+    (inequality_rows_.col(j).isZero(0) ? untouched_ : touched_).push_back(j);
+  touched_rows_ = inequality_rows_(Eigen::all, touched_);
+  reduced_hessian_.triangularView<Eigen::StrictlyUpper>() = reduced_hessian_.transpose();
+  schur_ = reduced_hessian_(touched_, touched_);
+  schur_gradient_ = reduced_gradient_(touched_);
+  if (untouched_.empty()) return true;
   // K = L_U⁻¹G_UT, S = G_TT − KᵀK, a_S = a_T − Kᵀ L_U⁻¹a_U
-  l_untouched = G(untouched, untouched);
-  if (!Cholesky(&l_untouched)) return false;
-  const auto L = l_untouched.triangularView<Eigen::Lower>();
-  k_a = a(untouched);
-  L.solveInPlace(k_a);
-  coupling = G(untouched, touched);
-  if (touched.empty()) return true;
-  L.solveInPlace(coupling);
-  S.selfadjointView<Eigen::Lower>().rankUpdate(coupling.transpose(), -1);
-  a_s.noalias() -= coupling.transpose() * k_a;
+  l_untouched_ = reduced_hessian_(untouched_, untouched_);
+  if (!Cholesky(&l_untouched_)) return false;
+  const auto L = l_untouched_.triangularView<Eigen::Lower>();
+  k_a_ = reduced_gradient_(untouched_);
+  L.solveInPlace(k_a_);
+  coupling_ = reduced_hessian_(untouched_, touched_);
+  if (touched_.empty()) return true;
+  L.solveInPlace(coupling_);
+  schur_.selfadjointView<Eigen::Lower>().rankUpdate(coupling_.transpose(), -1);
+  schur_gradient_.noalias() -= coupling_.transpose() * k_a_;
   return true;
 }
 
 void NullSpaceQp::Expand(const VectorXd& z_touched, VectorXd* x) {
   // z_U = −L_U⁻ᵀ(L_U⁻¹a_U + K z_T), the minimiser over U given z_T
-  z_full.resize(free);
-  z_full(touched) = z_touched;
-  if (!untouched.empty()) {
-    if (!touched.empty()) k_a.noalias() += coupling * z_touched;
-    l_untouched.triangularView<Eigen::Lower>().transpose().solveInPlace(k_a);
-    z_full(untouched) = -k_a;
+  z_full_.resize(free_);
+  z_full_(touched_) = z_touched;
+  if (!untouched_.empty()) {
+    if (!touched_.empty()) k_a_.noalias() += coupling_ * z_touched;
+    l_untouched_.triangularView<Eigen::Lower>().transpose().solveInPlace(k_a_);
+    z_full_(untouched_) = -k_a_;
   }
-  ExpandReduced(z_full, x);
+  ExpandReduced(z_full_, x);
 }
 
 void NullSpaceQp::ExpandReduced(const VectorXd& z, VectorXd* x) {
-  const int n = free + basic + singletons;
-  x_int.resize(n);
-  x_int.head(free) = z;
-  x_int.segment(free, basic) = xp.segment(free, basic);
-  if (basic > 0) x_int.segment(free, basic).noalias() += z_of[1] * z;
+  const int n = free_ + basic_ + singletons_;
+  x_internal_.resize(n);
+  x_internal_.head(free_) = z;
+  x_internal_.segment(free_, basic_) = xp_.segment(free_, basic_);
+  if (basic_ > 0) x_internal_.segment(free_, basic_).noalias() += z_of_[1] * z;
   // the singletons straight from their rows, given the others
-  x_int.tail(singletons) = t;
-  if (singletons > 0) {
-    x_int.tail(singletons).noalias() += t_free * z;
-    if (basic > 0) x_int.tail(singletons).noalias() += t_basic * x_int.segment(free, basic);
+  x_internal_.tail(singletons_) = t_;
+  if (singletons_ > 0) {
+    x_internal_.tail(singletons_).noalias() += t_free_ * z;
+    if (basic_ > 0) {
+      x_internal_.tail(singletons_).noalias() += t_basic_ * x_internal_.segment(free_, basic_);
+    }
   }
   x->resize(n);
-  for (int k = 0; k < n; ++k) (*x)[order[k]] = x_int[k];
+  for (int k = 0; k < n; ++k) (*x)[order_[k]] = x_internal_[k];
 }
 
 }  // namespace internal
