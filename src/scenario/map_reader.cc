@@ -24,6 +24,10 @@ void MapReader::FailLine(int line, const std::string& message) const {
   throw Error(file_ + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
 }
 
+void MapReader::Allow(const std::vector<std::string>& keys) {
+  known_.insert(keys.begin(), keys.end());
+}
+
 bool MapReader::Has(const std::string& key) {
   known_.insert(key);
   return static_cast<bool>(node_[key]);
@@ -90,6 +94,13 @@ void MapReader::ReadString(const std::string& key, std::string* out) {
   if (!Has(key)) return;
   if (!node_[key].IsScalar()) Fail(node_[key], "'" + key + "' must be a string");
   *out = node_[key].as<std::string>();
+}
+
+std::string MapReader::NonEmptyString(const YAML::Node& value, const std::string& key) const {
+  if (!value.IsScalar() || value.as<std::string>().empty()) {
+    Fail(value, "'" + key + "' must be a non-empty string");
+  }
+  return value.as<std::string>();
 }
 
 Eigen::Vector3d MapReader::Vector3(const YAML::Node& value, const std::string& key) const {

@@ -26,6 +26,8 @@ class MapReader {
   [[noreturn]] void Fail(const YAML::Node& at, const std::string& message) const;
   [[noreturn]] void FailLine(int line, const std::string& message) const;
 
+  // marks keys as known without reading them: RejectUnknownKeys can then come first
+  void Allow(const std::vector<std::string>& keys);
   bool Has(const std::string& key);
   YAML::Node Get(const std::string& key);
   YAML::Node Required(const std::string& key);  // fails "missing key 'KEY'"
@@ -39,6 +41,8 @@ class MapReader {
   void ReadInt(const std::string& key, int* out);
   void ReadBool(const std::string& key, bool* out);
   void ReadString(const std::string& key, std::string* out);
+  // a scalar, not empty ("'KEY' must be a non-empty string")
+  std::string NonEmptyString(const YAML::Node& value, const std::string& key) const;
   Eigen::Vector3d Vector3(const YAML::Node& value, const std::string& key) const;
   std::vector<std::string> Strings(const YAML::Node& value, const std::string& key) const;
 

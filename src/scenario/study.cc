@@ -9,45 +9,20 @@
 #include <yaml-cpp/yaml.h>
 
 #include "model/error.h"
+#include "scenario/map_reader.h"
 
 namespace hbal {
 namespace {
 
 constexpr int kMaxPoints = 100000;
 
-// "FILE:LINE: message"
-[[noreturn]] void Fail(const std::string& file, const YAML::Node& at, const std::string& message) {
-  const int line = at.Mark().line + 1;
-  throw Error(file + (line > 0 ? ":" + std::to_string(line) : "") + ": " + message);
-}
-
-// the keys of a map node, each one of `known`
-void CheckKeys(const std::string& file, const YAML::Node& node, const std::string& what,
-               const std::set<std::string>& known) {
-  if (!node.IsMap()) Fail(file, node, what + " must be a map of keys");
-  for (const auto& entry : node) {
-    if (!known.count(entry.first.as<std::string>())) {
-      Fail(file, entry.first, "unknown key '" + entry.first.as<std::string>() + "' in " + what);
-    }
-  }
-}
-
-std::string Text(const std::string& file, const YAML::Node& node, const std::string& key) {
-  if (!node.IsScalar() || node.as<std::string>().empty()) {
-    Fail(file, node, "'" + key + "' must be a non-empty string");
-  }
-  return node.as<std::string>();
-}
-
-double Number(const std::string& file, const YAML::Node& node, const std::string& key) {
-  double value = 0;
-  try {
-    value = node.as<double>();
-  } catch (const YAML::Exception&) {
-    Fail(file, node, "'" + key + "' must be a number");
-  }
-  if (!std::isfinite(value)) Fail(file, node, "'" + key + "' must be finite");
-  return value;
+// a map of the study, its keys checked first: each one of `known` ("unknown key 'K' in WHAT")
+MapReader StudyMap(const std::string& file, const YAML::Node& node, const std::string& what,
+                   const std::vector<std::string>& known) {
+  MapReader r(node, file, what);
+  r.Allow(known);
+  r.RejectUnknownKeys(" in " + what);
+  return r;
 }
 
 // a value as the yaml text --set reads back: scalars as written, lists and maps in flow style
@@ -58,11 +33,11 @@ std::string YamlText(const YAML::Node& node) {
   return out.c_str();
 }
 
-std::vector<std::string> Strings(const std::string& file, const YAML::Node& node,
-                                 const std::string& key) {
-  if (!node.IsSequence()) Fail(file, node, "'" + key + "' must be a list");
+// a list of non-empty strings
+std::vector<std::string> Texts(const MapReader& r, const YAML::Node& node, const std::string& key) {
+  if (!node.IsSequence()) r.Fail(node, "'" + key + "' must be a list");
   std::vector<std::string> out;
-  for (const YAML::Node& item : node) out.push_back(Text(file, item, key));
+  for (const YAML::Node& item : node) out.push_back(r.NonEmptyString(item, key));
   return out;
 }
 
@@ -73,39 +48,40 @@ std::string FormatNumber(double value) {
 }
 
 // KEY or KEY=TEMPLATE: KEY alone stands for KEY={}
-std::string Assignment(const std::string& file, const YAML::Node& node) {
-  const std::string text = Text(file, node, "set");
+std::string Assignment(const MapReader& r, const YAML::Node& node) {
+  const std::string text = r.NonEmptyString(node, "set");
   const size_t equals = text.find('=');
-  if (equals == 0) Fail(file, node, "'set' needs a key before '='");
+  if (equals == 0) r.Fail(node, "'set' needs a key before '='");
   return equals == std::string::npos ? text + "={}" : text;
 }
 
 StudyAxis ReadAxis(const std::string& file, const YAML::Node& node) {
-  CheckKeys(file, node, "an axis", {"name", "set", "values", "range"});
+  MapReader r = StudyMap(file, node, "an axis", {"name", "set", "values", "range"});
   StudyAxis axis;
-  if (!node["set"]) Fail(file, node, "an axis needs 'set' (KEY or KEY=TEMPLATE)");
-  axis.assignment = Assignment(file, node["set"]);
-  axis.name = node["name"] ? Text(file, node["name"], "name")
-                           : axis.assignment.substr(0, axis.assignment.find('='));
-  if (node["values"].IsDefined() == node["range"].IsDefined()) {
-    Fail(file, node, "an axis needs exactly one of 'values' and 'range'");
+  if (!r.Has("set")) r.Fail(node, "an axis needs 'set' (KEY or KEY=TEMPLATE)");
+  axis.assignment = Assignment(r, r.Get("set"));
+  axis.name = r.Has("name") ? r.NonEmptyString(r.Get("name"), "name")
+                            : axis.assignment.substr(0, axis.assignment.find('='));
+  if (r.Has("values") == r.Has("range")) {
+    r.Fail(node, "an axis needs exactly one of 'values' and 'range'");
   }
-  if (node["values"]) {
-    if (!node["values"].IsSequence() || node["values"].size() == 0) {
-      Fail(file, node["values"], "'values' must be a non-empty list");
+  if (r.Has("values")) {
+    const YAML::Node values = r.Get("values");
+    if (!values.IsSequence() || values.size() == 0) {
+      r.Fail(values, "'values' must be a non-empty list");
     }
-    for (const YAML::Node& value : node["values"]) axis.values.push_back(YamlText(value));
+    for (const YAML::Node& value : values) axis.values.push_back(YamlText(value));
     return axis;
   }
-  const YAML::Node range = node["range"];
-  CheckKeys(file, range, "'range'", {"from", "to", "step"});
+  const YAML::Node range = r.Get("range");
+  MapReader g = StudyMap(file, range, "'range'", {"from", "to", "step"});
   for (const char* key : {"from", "to", "step"}) {
-    if (!range[key]) Fail(file, range, "'range' needs '" + std::string(key) + "'");
+    if (!g.Has(key)) g.Fail(range, "'range' needs '" + std::string(key) + "'");
   }
-  const double from = Number(file, range["from"], "from"), to = Number(file, range["to"], "to");
-  const double step = Number(file, range["step"], "step");
-  if (!(step > 0) || to < from) Fail(file, range, "'range' needs from <= to and step > 0");
-  if ((to - from) / step > kMaxPoints) Fail(file, range, "'range' has too many values");
+  const double from = g.Number(g.Get("from"), "from"), to = g.Number(g.Get("to"), "to");
+  const double step = g.Number(g.Get("step"), "step");
+  if (!(step > 0) || to < from) g.Fail(range, "'range' needs from <= to and step > 0");
+  if ((to - from) / step > kMaxPoints) g.Fail(range, "'range' has too many values");
   // the count first: no accumulated rounding
   const long count = std::lround(std::floor((to - from) / step + 1e-9)) + 1;
   for (long i = 0; i < count; ++i) axis.values.push_back(FormatNumber(from + i * step));
@@ -113,31 +89,32 @@ StudyAxis ReadAxis(const std::string& file, const YAML::Node& node) {
 }
 
 StudyBisection ReadBisection(const std::string& file, const YAML::Node& node) {
-  CheckKeys(file, node, "'bisect'", {"set", "low", "high", "tolerance"});
+  MapReader r = StudyMap(file, node, "'bisect'", {"set", "low", "high", "tolerance"});
   StudyBisection b;
   for (const char* key : {"set", "low", "high"}) {
-    if (!node[key]) Fail(file, node, "'bisect' needs '" + std::string(key) + "'");
+    if (!r.Has(key)) r.Fail(node, "'bisect' needs '" + std::string(key) + "'");
   }
-  b.assignment = Assignment(file, node["set"]);
-  b.low = Number(file, node["low"], "low");
-  b.high = Number(file, node["high"], "high");
-  if (node["tolerance"]) b.tolerance = Number(file, node["tolerance"], "tolerance");
-  if (!(b.low < b.high)) Fail(file, node, "'bisect' needs low < high");
-  if (!(b.tolerance > 0)) Fail(file, node["tolerance"], "'tolerance' must be positive");
+  b.assignment = Assignment(r, r.Get("set"));
+  b.low = r.Number(r.Get("low"), "low");
+  b.high = r.Number(r.Get("high"), "high");
+  r.ReadNumber("tolerance", &b.tolerance);
+  if (!(b.low < b.high)) r.Fail(node, "'bisect' needs low < high");
+  if (!(b.tolerance > 0)) r.Fail(r.Get("tolerance"), "'tolerance' must be positive");
   return b;
 }
 
 StudyFigure ReadFigure(const std::string& file, const YAML::Node& node) {
-  CheckKeys(file, node, "'figure'",
-            {"type", "x", "y", "angle", "series", "value", "label", "scale", "mark", "title"});
+  MapReader r =
+      StudyMap(file, node, "'figure'",
+               {"type", "x", "y", "angle", "series", "value", "label", "scale", "mark", "title"});
   StudyFigure f;
-  if (!node["type"]) Fail(file, node, "'figure' needs 'type' (line, heatmap, polar or none)");
-  f.type = Text(file, node["type"], "type");
+  if (!r.Has("type")) r.Fail(node, "'figure' needs 'type' (line, heatmap, polar or none)");
+  f.type = r.NonEmptyString(r.Get("type"), "type");
   if (f.type != "line" && f.type != "heatmap" && f.type != "polar" && f.type != "none") {
-    Fail(file, node["type"], "'type' must be line, heatmap, polar or none");
+    r.Fail(r.Get("type"), "'type' must be line, heatmap, polar or none");
   }
   auto text = [&](const char* key, std::string* out) {
-    if (node[key]) *out = Text(file, node[key], key);
+    if (r.Has(key)) *out = r.NonEmptyString(r.Get(key), key);
   };
   text("x", &f.x);
   text("y", &f.y);
@@ -146,20 +123,20 @@ StudyFigure ReadFigure(const std::string& file, const YAML::Node& node) {
   text("value", &f.value);
   text("label", &f.label);
   text("title", &f.title);
-  if (node["scale"]) f.scale = Number(file, node["scale"], "scale");
-  if (node["mark"]) f.mark = Number(file, node["mark"], "mark");
+  r.ReadNumber("scale", &f.scale);
+  if (r.Has("mark")) f.mark = r.Number(r.Get("mark"), "mark");
   return f;
 }
 
 StudySlurm ReadSlurm(const std::string& file, const YAML::Node& node) {
-  CheckKeys(file, node, "'slurm'", {"partition", "time", "chunk"});
+  MapReader r = StudyMap(file, node, "'slurm'", {"partition", "time", "chunk"});
   StudySlurm s;
-  if (node["partition"]) s.partition = Text(file, node["partition"], "partition");
-  if (node["time"]) s.time = Text(file, node["time"], "time");
-  if (node["chunk"]) {
-    const double chunk = Number(file, node["chunk"], "chunk");
+  if (r.Has("partition")) s.partition = r.NonEmptyString(r.Get("partition"), "partition");
+  if (r.Has("time")) s.time = r.NonEmptyString(r.Get("time"), "time");
+  if (r.Has("chunk")) {
+    const double chunk = r.Number(r.Get("chunk"), "chunk");
     if (chunk < 1 || chunk != std::floor(chunk) || chunk > kMaxPoints) {
-      Fail(file, node["chunk"], "'chunk' must be a whole number of points, at least 1");
+      r.Fail(r.Get("chunk"), "'chunk' must be a whole number of points, at least 1");
     }
     s.chunk = static_cast<int>(chunk);
   }
@@ -175,7 +152,7 @@ void CheckPlaceholders(const std::string& file, const YAML::Node& at, const std:
     const std::string name = text.substr(open + 1, close - open - 1);
     // yaml flow maps ({a: 1}) hold ':' or ','; {} is the value itself
     if (name.empty() || name.find_first_of(":, ") != std::string::npos) continue;
-    if (!names.count(name)) Fail(file, at, "'{" + name + "}' names no axis");
+    if (!names.count(name)) FailAtNode(file, at, "'{" + name + "}' names no axis");
   }
 }
 
@@ -203,25 +180,25 @@ Study LoadStudy(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }
-  CheckKeys(path, root, "a study",
-            {"name", "scenario", "scenarios", "set", "axes", "points", "record", "bisect",
-             "figure", "slurm"});
+  const MapReader r = StudyMap(path, root, "a study",
+                               {"name", "scenario", "scenarios", "set", "axes", "points", "record",
+                                "bisect", "figure", "slurm"});
   Study study;
   study.path = path;
-  if (!root["name"]) Fail(path, root, "missing key 'name'");
-  study.name = Text(path, root["name"], "name");
+  if (!root["name"]) r.Fail(root, "missing key 'name'");
+  study.name = r.NonEmptyString(root["name"], "name");
   for (char c : study.name) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') {
-      Fail(path, root["name"], "'name' may hold only letters, digits, '_' and '-'");
+      r.Fail(root["name"], "'name' may hold only letters, digits, '_' and '-'");
     }
   }
   if (root["scenario"].IsDefined() == root["scenarios"].IsDefined()) {
-    Fail(path, root, "a study needs exactly one of 'scenario' and 'scenarios'");
+    r.Fail(root, "a study needs exactly one of 'scenario' and 'scenarios'");
   }
   std::vector<std::string> scenarios =
-      root["scenario"] ? std::vector<std::string>{Text(path, root["scenario"], "scenario")}
-                       : Strings(path, root["scenarios"], "scenarios");
-  if (scenarios.empty()) Fail(path, root["scenarios"], "'scenarios' must not be empty");
+      root["scenario"] ? std::vector<std::string>{r.NonEmptyString(root["scenario"], "scenario")}
+                       : Texts(r, root["scenarios"], "scenarios");
+  if (scenarios.empty()) r.Fail(root["scenarios"], "'scenarios' must not be empty");
   // absolute: a point's record names its scenario the same from any working folder (a local
   // run, a slurm task, --collect)
   const std::filesystem::path folder =
@@ -230,23 +207,23 @@ Study LoadStudy(const std::string& path) {
     std::filesystem::path p(s);
     study.scenarios.push_back((p.is_relative() ? folder / p : p).lexically_normal().string());
   }
-  if (root["set"]) study.sets = Strings(path, root["set"], "set");
+  if (root["set"]) study.sets = Texts(r, root["set"], "set");
   std::set<std::string> names;
   if (study.scenarios.size() > 1) names.insert("scenario");
   if (root["axes"]) {
-    if (!root["axes"].IsSequence()) Fail(path, root["axes"], "'axes' must be a list");
+    if (!root["axes"].IsSequence()) r.Fail(root["axes"], "'axes' must be a list");
     for (const YAML::Node& node : root["axes"]) {
       study.axes.push_back(ReadAxis(path, node));
       if (!names.insert(study.axes.back().name).second) {
-        Fail(path, node, "two axes are named '" + study.axes.back().name + "'");
+        r.Fail(node, "two axes are named '" + study.axes.back().name + "'");
       }
     }
   }
   if (root["points"]) {
-    if (root["axes"]) Fail(path, root["points"], "give 'axes' or 'points', not both");
-    if (!root["points"].IsSequence()) Fail(path, root["points"], "'points' must be a list");
+    if (root["axes"]) r.Fail(root["points"], "give 'axes' or 'points', not both");
+    if (!root["points"].IsSequence()) r.Fail(root["points"], "'points' must be a list");
     for (const YAML::Node& node : root["points"]) {
-      if (!node.IsMap() || node.size() == 0) Fail(path, node, "a point must map keys to values");
+      if (!node.IsMap() || node.size() == 0) r.Fail(node, "a point must map keys to values");
       std::vector<std::pair<std::string, std::string>> point;
       for (const auto& entry : node) {
         point.emplace_back(entry.first.as<std::string>(), YamlText(entry.second));
@@ -258,7 +235,7 @@ Study LoadStudy(const std::string& path) {
   for (const StudyAxis& axis : study.axes) {
     CheckPlaceholders(path, root["axes"], axis.assignment, names);
   }
-  if (root["record"]) study.record = Strings(path, root["record"], "record");
+  if (root["record"]) study.record = Texts(r, root["record"], "record");
   if (root["bisect"]) {
     study.bisect = ReadBisection(path, root["bisect"]);
     CheckPlaceholders(path, root["bisect"], study.bisect->assignment, names);
@@ -268,7 +245,7 @@ Study LoadStudy(const std::string& path) {
     for (const std::string* axis : {&study.figure.x, &study.figure.y, &study.figure.angle,
                                     &study.figure.series}) {
       if (!axis->empty() && !names.count(*axis)) {
-        Fail(path, root["figure"], "the figure's axis '" + *axis + "' is no axis of the study");
+        r.Fail(root["figure"], "the figure's axis '" + *axis + "' is no axis of the study");
       }
     }
   }
@@ -277,7 +254,7 @@ Study LoadStudy(const std::string& path) {
                std::max<long>(1, static_cast<long>(study.points.size()));
   for (const StudyAxis& axis : study.axes) {
     count *= static_cast<long>(axis.values.size());
-    if (count > kMaxPoints) Fail(path, root["axes"], "more than 100000 points");
+    if (count > kMaxPoints) r.Fail(root["axes"], "more than 100000 points");
   }
   return study;
 }
