@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "control/stopwatch.h"
 #include "model/constrained_dynamics.h"
 #include "model/error.h"
 #include "model/contact_surface.h"
@@ -13,11 +14,6 @@
 
 namespace hbal {
 namespace {
-
-double MicrosecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 TorqueWeights WeightsOf(const ControlParameters& p) {
   TorqueWeights weights;

@@ -6,18 +6,13 @@
 
 #include "model/constrained_dynamics.h"
 #include "model/error.h"
+#include "model/kinematics.h"
 #include "model/tangent.h"
 
 namespace hbal {
 namespace {
 
 constexpr int kMaxIterations = 30;
-
-void SetKinematics(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos) {
-  Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = qpos;
-  mj_kinematics(m, d);
-  mj_comPos(m, d);
-}
 
 std::vector<int> Bodies(const std::vector<BodyPose>& targets) {
   std::vector<int> bodies;

@@ -9,6 +9,8 @@
 #include "model/constrained_dynamics.h"
 #include "model/contact_ik.h"
 #include "model/error.h"
+#include "model/kinematics.h"
+#include "model/names.h"
 #include "model/tangent.h"
 
 namespace hbal {
@@ -54,12 +56,6 @@ struct Residual {
   double Merit() const { return target.squaredNorm(); }
 };
 
-void SetKinematics(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos) {
-  Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = qpos;
-  mj_kinematics(m, d);
-  mj_comPos(m, d);
-}
-
 double MaxAbs(const Eigen::VectorXd& v) { return v.size() ? v.lpNorm<Eigen::Infinity>() : 0; }
 
 std::string Format(double value, int precision = 6) {
@@ -67,12 +63,6 @@ std::string Format(double value, int precision = 6) {
   out.precision(precision);
   out << value;
   return out.str();
-}
-
-std::string Join(const std::vector<std::string>& items) {
-  std::string joined;
-  for (const std::string& item : items) joined += (joined.empty() ? "" : ", ") + item;
-  return joined;
 }
 
 // the nonzero entries of a spec, as written in it
@@ -90,7 +80,7 @@ std::string Describe(const PoseSpec& spec) {
     items.push_back(move.body + " shift [" + Format(b[0]) + ", " + Format(b[1]) + ", " +
                     Format(b[2]) + "]");
   }
-  return items.empty() ? "the from pose" : Join(items);
+  return items.empty() ? "the from pose" : JoinNames(items);
 }
 
 // a world-frame rotation target: rotation · the body's orientation in d
@@ -229,7 +219,7 @@ std::string GroupErrors(const Targets& targets, const Residual& r) {
       errors.push_back(group.name + " error " + Format(error, 3) + " " + group.unit);
     }
   }
-  return Join(errors);
+  return JoinNames(errors);
 }
 
 // "left_knee -0.2 not in [0, 2.3], ..." for the limited joints outside their ranges
@@ -246,7 +236,7 @@ std::string RangeViolations(const Robot& robot, const Eigen::VectorXd& qpos) {
                          Format(value) + " not in [" + Format(low) + ", " + Format(high) +
                          "]");
   }
-  return Join(violations);
+  return JoinNames(violations);
 }
 
 // pose ⊕ step brought back onto the fixed bodies (the second-order drift of a tangent step);
@@ -266,7 +256,7 @@ bool Retract(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
 }
 
 std::string FixedNames(const PoseSpec& spec) {
-  return spec.fixed.empty() ? "no body" : Join(spec.fixed);
+  return spec.fixed.empty() ? "no body" : JoinNames(spec.fixed);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "model/error.h"
+#include "model/names.h"
 
 namespace hbal {
 namespace {
@@ -19,15 +20,6 @@ std::string OneLine(std::string text) {
   }
   while (!text.empty() && text.back() == ' ') text.pop_back();
   return text;
-}
-
-std::string JoinNames(const std::vector<std::string>& names) {
-  std::string joined;
-  for (const std::string& name : names) {
-    if (!joined.empty()) joined += ", ";
-    joined += name;
-  }
-  return joined;
 }
 
 void ThrowMujocoError(const char* message) {

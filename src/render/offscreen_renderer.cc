@@ -10,18 +10,13 @@
 #include <GL/osmesa.h>
 
 #include "model/error.h"
+#include "model/names.h"
 #include "render/scene_decor.h"
 
 namespace hbal {
 namespace {
 
 constexpr int kMaxGeom = 2000;  // model geoms + decor + contact lines
-
-std::string Joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
-}
 
 OSMesaContext Os(void* context) { return static_cast<OSMesaContext>(context); }
 
@@ -52,7 +47,7 @@ SceneBuilder::SceneBuilder(const mjModel* m, const std::string& camera) : model_
     if (id < 0) {
       std::vector<std::string> valid = OffscreenRenderer::CameraNames(m);
       valid.push_back("free");
-      throw Error("renderer: unknown camera '" + camera + "'; valid: " + Joined(valid));
+      throw Error("renderer: unknown camera '" + camera + "'; valid: " + JoinNames(valid));
     }
     cam_.type = mjCAMERA_FIXED;
     cam_.fixedcamid = id;

@@ -9,6 +9,7 @@
 
 #include "control/balance_controller.h"
 #include "control/reduced_simulation.h"
+#include "control/stopwatch.h"
 #include "model/error.h"
 #include "model/robot.h"
 #include "model/support_polygon.h"
@@ -23,11 +24,6 @@
 
 namespace hbal {
 namespace {
-
-double MicrosecondsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-      .count();
-}
 
 // the record of a step without control: zero torques
 ControlStep PassiveStep(const mjModel* m, const mjData* d, const ReducedModel& model) {

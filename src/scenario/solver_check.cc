@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "control/qp_backends.h"
+#include "control/stopwatch.h"
 
 namespace hbal {
 
@@ -35,9 +36,7 @@ void SolverCheck::CheckWith(const std::string& other, const LoggedQp& logged) {
   const double objective = qp.Objective(x);
   const auto start = std::chrono::steady_clock::now();
   const QpSolution check = checker->Solve(qp);
-  result_.us.push_back(
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start)
-          .count());
+  result_.us.push_back(MicrosecondsSince(start));
   if (check.status != QpStatus::kSolved) {
     ++result_.failed;
     return;
