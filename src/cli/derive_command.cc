@@ -59,7 +59,7 @@ void RunDerive(const DeriveArgs& args) {
   if (!IsValidUtf8(args.mjcf)) throw Error(args.mjcf + ": the path is not valid UTF-8");
   LoadedRobot loaded = LoadRobotWithFloor(
       args.mjcf, args.floor == "none" ? FloorMode::kNone : FloorMode::kAuto);
-  const Robot& robot = loaded.robot;
+  Robot& robot = loaded.robot;
   if (loaded.floor_added) std::printf("floor added: %s has none\n", args.mjcf.c_str());
   CheckEqualityConstraints(robot.model(), robot.path());
   DeriveOptions options;

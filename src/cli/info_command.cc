@@ -39,7 +39,7 @@ struct InfoOptions {
 
 // how far the pose is from tipping over its soles, and (with a push body) the ankle-strategy
 // bound on a push there
-void PrintMargins(const InfoOptions& options, const Robot& robot, const Eigen::VectorXd& qpos,
+void PrintMargins(const InfoOptions& options, Robot& robot, const Eigen::VectorXd& qpos,
                   const std::vector<int>& bodies) {
   const mjModel* m = robot.model();
   SupportMargins margins = ComputeSupportMargins(m, robot.data(), qpos, bodies);
@@ -82,7 +82,7 @@ std::string FormatNumber(double value) {
 }
 
 // the roles of the pose generators (robot_roles.h), with what found them
-void PrintRoles(const Robot& robot, const std::vector<int>& legs, const PoseOptions& pose) {
+void PrintRoles(Robot& robot, const std::vector<int>& legs, const PoseOptions& pose) {
   const mjModel* m = robot.model();
   mjData* d = robot.data();
   bool free_joint = false;
@@ -133,7 +133,7 @@ void PrintModel(const InfoOptions& options, const Robot& robot, bool floor_added
 }
 
 // the pose, its constraints, rank, τ₀ and margins
-void PrintPose(const InfoOptions& options, const Robot& robot, const std::vector<int>& bodies,
+void PrintPose(const InfoOptions& options, Robot& robot, const std::vector<int>& bodies,
                const std::vector<std::string>& contacts) {
   const mjModel* m = robot.model();
   Eigen::VectorXd qpos = ResolvePoseOptions(robot, options.pose, contacts);
@@ -176,7 +176,7 @@ void RunInfo(const InfoOptions& options) {
   }
   LoadedRobot loaded = LoadRobotWithFloor(
       options.mjcf, options.floor == "auto" ? FloorMode::kAuto : FloorMode::kNone);
-  const Robot& robot = loaded.robot;
+  Robot& robot = loaded.robot;
   PrintModel(options, robot, loaded.floor_added);
   std::fflush(stdout);
   const std::vector<std::string> contacts = SplitNames(options.contacts);

@@ -113,7 +113,7 @@ void CheckPoseContacts(const Robot& robot, const Eigen::VectorXd& qpos,
   }
 }
 
-Eigen::VectorXd ResolvePoseOptions(const Robot& robot, const PoseOptions& options,
+Eigen::VectorXd ResolvePoseOptions(Robot& robot, const PoseOptions& options,
                                    const std::vector<std::string>& contacts) {
   // a keyframe named stand is the model's own: it wins over the generated pose
   const bool stand = options.IsStand() && mj_name2id(robot.model(), mjOBJ_KEY, kStandPoseName) < 0;

@@ -27,11 +27,6 @@ constexpr DeLevaSegment kThigh{14.16, 422.2, 40.95, 32.9, 32.9, 14.9};          
 constexpr DeLevaSegment kShank{4.33, 434.0, 44.59, 25.5, 24.9, 10.3};           // kjc-lmal
 constexpr DeLevaSegment kFoot{1.37, 258.1, 44.15, 25.7, 24.5, 12.4};            // heel-ttip
 
-double Round(double value, int decimals) {
-  const double scale = std::pow(10.0, decimals);
-  return std::round(value * scale) / scale;
-}
-
 // shortest text that reads back as the same double for every value written here
 std::string Num(double value) {
   if (value == 0) return "0";
@@ -366,6 +361,11 @@ std::string HumanoidMjcf(const HumanoidDesign& design, const UprightPose& pose,
       << "\n      " << Vec({0, 0, h, k, a, 0, 0, 0, h, k, a, 0}) << "\n      0 0 0 0 0 0\n"
       << "      0 0.1 0 -0.3 0 0 0 0 -0.1 0 -0.3 0 0 0\"/>\n  </keyframe>\n</mujoco>\n";
   return out.str();
+}
+
+double Round(double value, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  return std::round(value * scale) / scale;
 }
 
 }  // namespace hbal

@@ -61,6 +61,9 @@ struct UprightPose {
 std::string HumanoidMjcf(const HumanoidDesign& design, const UprightPose& pose,
                          const std::string& comment);
 
+// value rounded to `decimals` decimal places (the lengths and masses a design file writes)
+double Round(double value, int decimals);
+
 }  // namespace hbal
 
 #endif  // HBAL_MODEL_HUMANOID_DESIGN_H_

@@ -97,7 +97,7 @@ void AddGroup(Targets* targets, const std::string& name, const char* unit, int r
   targets->rows += rows;
 }
 
-Targets MakeTargets(const Robot& robot, const PoseSpec& spec, const Eigen::VectorXd& from) {
+Targets MakeTargets(Robot& robot, const PoseSpec& spec, const Eigen::VectorXd& from) {
   const mjModel* m = robot.model();
   mjData* d = robot.data();
   SetKinematics(m, d, from);
@@ -272,7 +272,7 @@ Eigen::MatrixXd CenterOfMassJacobian(const mjModel* m, mjData* d) {
   return jacp;
 }
 
-PoseIkResult SolvePoseIk(const Robot& robot, const PoseSpec& spec) {
+PoseIkResult SolvePoseIk(Robot& robot, const PoseSpec& spec) {
   if (!spec.com_shift.allFinite() || !std::isfinite(spec.torso_pitch) ||
       !std::isfinite(spec.knee_bend)) {
     throw Error("pose ik: " + Describe(spec) + " is not finite");

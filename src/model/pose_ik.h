@@ -54,7 +54,7 @@ struct PoseIkResult {
 // every other dof moves as little as possible (damped least change per step). throws Error
 // when the spec is not finite, a target cannot be reached, or a joint leaves its range; the
 // robot's errors for unknown bodies and poses. uses robot.data() as scratch.
-PoseIkResult SolvePoseIk(const Robot& robot, const PoseSpec& spec);
+PoseIkResult SolvePoseIk(Robot& robot, const PoseSpec& spec);
 
 // whole-robot com and its 3 x nv jacobian, at the kinematics in d (mj_kinematics, mj_comPos)
 Eigen::Vector3d CenterOfMass(const mjData* d);

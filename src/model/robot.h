@@ -35,8 +35,9 @@ class Robot {
 
   const mjModel* model() const { return model_.get(); }
   mjModel* mutable_model() { return model_.get(); }
-  // scratch data owned by this robot; not for concurrent use
-  mjData* data() const { return data_.get(); }
+  // scratch data owned by this robot, for the functions that take a Robot& (a const Robot
+  // cannot be written through); not for concurrent use
+  mjData* data() { return data_.get(); }
   MjDataPtr MakeData() const { return MjDataPtr(mj_makeData(model_.get())); }
   const std::string& path() const { return path_; }
 

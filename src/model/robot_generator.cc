@@ -12,11 +12,6 @@
 namespace hbal {
 namespace {
 
-double Round(double value, int decimals) {
-  const double scale = std::pow(10.0, decimals);
-  return std::round(value * scale) / scale;
-}
-
 std::vector<int> SoleGeoms(const Robot& robot) {
   return {mj_name2id(robot.model(), mjOBJ_GEOM, "left_foot_sole"),
           mj_name2id(robot.model(), mjOBJ_GEOM, "right_foot_sole")};
@@ -42,7 +37,7 @@ struct ComOffset {
   double offset;
   double midpoint_x;
 };
-ComOffset ComOverSoles(const Robot& robot, const Eigen::VectorXd& qpos) {
+ComOffset ComOverSoles(Robot& robot, const Eigen::VectorXd& qpos) {
   mjData* d = robot.data();
   Eigen::Map<Eigen::VectorXd>(d->qpos, robot.nq()) = qpos;
   mj_kinematics(robot.model(), d);
@@ -53,7 +48,7 @@ ComOffset ComOverSoles(const Robot& robot, const Eigen::VectorXd& qpos) {
 }
 
 // bisection on the hip pitch for the com over the soles' mid-point, rounded to 1e-4 rad
-double FindHipPitch(const Robot& robot, double knee) {
+double FindHipPitch(Robot& robot, double knee) {
   double low = -1.5, high = 0.5;  // hip flexion moves the com back over the bent knees
   double f_low = ComOverSoles(robot, LegPose(robot, low, knee)).offset;
   const double f_high = ComOverSoles(robot, LegPose(robot, high, knee)).offset;
@@ -111,7 +106,7 @@ GeneratedRobot GenerateHumanoid(const HumanoidDesign& design, const std::string&
   ValidateDesign(design);
   GeneratedRobot out;
   // a first model with a placeholder keyframe: its kinematics find the real one
-  const Robot draft = Robot::FromXml(HumanoidMjcf(design, out.pose, comment), "robot design");
+  Robot draft = Robot::FromXml(HumanoidMjcf(design, out.pose, comment), "robot design");
   out.pose.hip_pitch = FindHipPitch(draft, design.knee_bend);
   Eigen::VectorXd qpos = LegPose(draft, out.pose.hip_pitch, design.knee_bend);
   out.pose.base_x = Round(-ComOverSoles(draft, qpos).midpoint_x, 4);

@@ -80,7 +80,7 @@ double VerticalResidual(const mjModel* m, mjData* d, Eigen::VectorXd* qpos, int 
 
 }  // namespace
 
-StandPose FindStandPose(const Robot& robot, const std::vector<int>& contacts,
+StandPose FindStandPose(Robot& robot, const std::vector<int>& contacts,
                         const StandOptions& options) {
   const mjModel* m = robot.model();
   mjData* d = robot.data();

@@ -37,7 +37,7 @@ struct StandPose {
 // to the height at which mujoco's contacts carry its weight (mj_inverse, bisection to 0.1 µm).
 // throws Error saying what to add or change when the soles are not level in qpos0, the model
 // has no floor, the pose cannot be reached, or the floor cannot hold τ₀ (eq. 8) there
-StandPose FindStandPose(const Robot& robot, const std::vector<int>& contacts,
+StandPose FindStandPose(Robot& robot, const std::vector<int>& contacts,
                         const StandOptions& options = {});
 
 }  // namespace hbal

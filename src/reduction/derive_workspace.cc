@@ -10,7 +10,7 @@
 
 namespace hbal {
 
-DeriveWorkspace::DeriveWorkspace(const Robot& robot, int threads) : robot_(&robot) {
+DeriveWorkspace::DeriveWorkspace(Robot& robot, int threads) : robot_(&robot) {
   if (threads < 0) throw Error("derivation: threads = " + std::to_string(threads) + " < 0");
   if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
   data_.push_back(robot.data());

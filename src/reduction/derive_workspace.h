@@ -18,7 +18,7 @@ namespace hbal {
 class DeriveWorkspace {
  public:
   // threads: 0 for every core the machine has (std::thread::hardware_concurrency)
-  explicit DeriveWorkspace(const Robot& robot, int threads = 0);
+  explicit DeriveWorkspace(Robot& robot, int threads = 0);
 
   int threads() const { return static_cast<int>(data_.size()); }
   const std::vector<mjData*>& data() const { return data_; }

@@ -31,7 +31,7 @@ void StateSpace(const Eigen::VectorXd& sigma, const Eigen::MatrixXd& g, const Ei
   b->bottomRows(k) = sigma.asDiagonal();
 }
 
-ReducedModel DeriveReducedModel(const Robot& robot, const Eigen::VectorXd& qpos0,
+ReducedModel DeriveReducedModel(Robot& robot, const Eigen::VectorXd& qpos0,
                                 const DeriveOptions& options, DeriveWorkspace* workspace) {
   const mjModel* m = robot.model();
   mjData* d = robot.data();

@@ -75,7 +75,7 @@ void StateSpace(const Eigen::VectorXd& sigma, const Eigen::MatrixXd& g, const Ei
 // the evaluations of eq. (7) are shared among the workspace's threads (none: the robot's own
 // scratch data alone); the model is the same for any number of threads, to the bit.
 // throws Error on an unknown body, k out of range, or a qpos0 of the wrong size or not finite.
-ReducedModel DeriveReducedModel(const Robot& robot, const Eigen::VectorXd& qpos0,
+ReducedModel DeriveReducedModel(Robot& robot, const Eigen::VectorXd& qpos0,
                                 const DeriveOptions& options,
                                 DeriveWorkspace* workspace = nullptr);
 

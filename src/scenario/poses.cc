@@ -7,7 +7,7 @@
 
 namespace hbal {
 
-Eigen::VectorXd ResolvePose(const Robot& robot, const PoseRef& pose,
+Eigen::VectorXd ResolvePose(Robot& robot, const PoseRef& pose,
                             const std::vector<std::string>& contacts,
                             const std::vector<std::pair<std::string, Eigen::VectorXd>>& earlier,
                             const RoleNames& roles) {

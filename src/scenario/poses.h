@@ -19,7 +19,7 @@ namespace hbal {
 // generated with the contacts fixed, from one of those or from the nominal pose of an earlier
 // controller (`earlier`: their names and poses). a contact body the spec shifts is not fixed:
 // it is placed. roles: the robot's torso and knees where its rules do not find them
-Eigen::VectorXd ResolvePose(const Robot& robot, const PoseRef& pose,
+Eigen::VectorXd ResolvePose(Robot& robot, const PoseRef& pose,
                             const std::vector<std::string>& contacts,
                             const std::vector<std::pair<std::string, Eigen::VectorXd>>& earlier,
                             const RoleNames& roles = {});

@@ -37,7 +37,7 @@ Eigen::Vector3d NominalCom(const Robot& robot, const Eigen::VectorXd& qpos) {
 // a controller per spec, each on the model derived at its nominal pose (which may name an
 // earlier controller's)
 void BuildControllers(const Scenario& scenario, RunSetup* setup) {
-  const Robot& robot = setup->robot;
+  Robot& robot = setup->robot;
   setup->controllers.reserve(scenario.controllers.size());
   std::vector<std::pair<std::string, Eigen::VectorXd>> poses;  // earlier nominal poses
   for (const ControllerSpec& spec : scenario.controllers) {
@@ -81,20 +81,20 @@ void ResolveBodies(const Scenario& scenario, RunSetup* setup) {
   setup->foot_list.assign(setup->feet.begin(), setup->feet.end());
 }
 
-// the first controller's contact bodies stand on the floor at the initial pose (a later
+// the initial pose, on which the first controller's contact bodies stand on the floor (a later
 // controller's may be in the air until it lands)
-void CheckFirstContactsOnFloor(const Scenario& scenario, const RunSetup& setup) {
-  Eigen::VectorXd initial;
+void ResolveInitialPose(const Scenario& scenario, RunSetup* setup) {
   try {
-    initial = ResolvePose(setup.robot, scenario.initial_pose, scenario.controllers[0].contacts, {},
-                          scenario.roles);
+    setup->initial_qpos = ResolvePose(setup->robot, scenario.initial_pose,
+                                      scenario.controllers[0].contacts, {}, scenario.roles);
   } catch (const Error& e) {
     FailAt(scenario, std::max(1, scenario.initial_pose.line),
            std::string("initial_pose: ") + e.what());
   }
-  MjDataPtr scratch = setup.robot.MakeData();
+  MjDataPtr scratch = setup->robot.MakeData();
   try {
-    CheckContactsOnFloor(setup.robot.model(), scratch.get(), initial, setup.contact_sets[0]);
+    CheckContactsOnFloor(setup->robot.model(), scratch.get(), setup->initial_qpos,
+                         setup->contact_sets[0]);
   } catch (const Error& e) {
     FailAt(scenario, scenario.controllers[0].line,
            "controller '" + scenario.controllers[0].name + "': at the initial pose: " + e.what());
@@ -121,7 +121,7 @@ RunSetup BuildRunSetup(const Scenario& scenario) {
   setup.root_body = m->jnt_bodyid[0];
   BuildControllers(scenario, &setup);
   ResolveBodies(scenario, &setup);
-  CheckFirstContactsOnFloor(scenario, setup);
+  ResolveInitialPose(scenario, &setup);
   return setup;
 }
 

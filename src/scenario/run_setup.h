@@ -33,6 +33,7 @@ struct RunSetup {
   std::vector<int> foot_list;                  // the same, in id order
   std::vector<int> push_bodies;                // one per push
   int k_max = 0;                               // the largest order
+  Eigen::VectorXd initial_qpos;                // the scenario's initial pose, resolved
   std::vector<Eigen::Vector3d> nominal_coms;   // the com at each controller's nominal pose
   std::optional<ControllerSequence> sequence;
 };

@@ -43,16 +43,6 @@ double JointErrorSquared(const mjModel* m, const Eigen::VectorXd& qpos0, const m
       .squaredNorm();
 }
 
-// the initial state: the scenario's pose at rest
-Eigen::VectorXd InitialPose(const Scenario& scenario, const Robot& robot) {
-  try {
-    return ResolvePose(robot, scenario.initial_pose, scenario.controllers[0].contacts, {},
-                       scenario.roles);
-  } catch (const Error& e) {
-    FailAt(scenario, std::max(1, scenario.initial_pose.line),
-           std::string("initial_pose: ") + e.what());
-  }
-}
 
 // the reduced model of a controller under its own lqr and observer, from the measured state
 std::unique_ptr<ReducedSimulation> StartReducedSimulation(const BalanceController& controller,
@@ -88,7 +78,7 @@ class Loop {
     result_.timestep = dt_;
     result_.models = setup.models;
     result_.solver = scenario.controllers[0].solver;
-    const Eigen::VectorXd initial = InitialPose(scenario, robot);
+    const Eigen::VectorXd& initial = setup.initial_qpos;
     {
       MjDataPtr scratch = robot.MakeData();
       result_.capture_omega =

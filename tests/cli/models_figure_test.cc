@@ -27,7 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-ReducedModel Derive(const Robot& robot, const std::vector<std::string>& contacts) {
+ReducedModel Derive(Robot& robot, const std::vector<std::string>& contacts) {
   DeriveOptions options;
   options.contacts = contacts;
   return DeriveReducedModel(robot, robot.PoseQpos("upright"), options);

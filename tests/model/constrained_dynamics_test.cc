@@ -183,7 +183,7 @@ TEST_F(ConstrainedDynamicsTest, ContactJacobianRateIsTheFootAccelerationAtZeroQa
 // the humanoid with both feet welded to the world by stiff weld equalities, contacts off
 class WeldedHumanoid {
  public:
-  WeldedHumanoid(const Robot& robot, const VectorXd& qpos, const std::vector<int>& feet) {
+  WeldedHumanoid(Robot& robot, const VectorXd& qpos, const std::vector<int>& feet) {
     // mujoco resolves an include relative to the including file's folder
     const testing::ScopedTempDir temp("constrained_dynamics");
     const std::string folder = temp.path();

@@ -33,7 +33,7 @@ std::string CoupledRobot(const std::string& equality) {
 const char* kCoupling = R"(<joint name="mimic" joint1="b" joint2="a" polycoef="0 0.5 0.2 0 0"/>)";
 
 TEST(EqualityConstraintsTest, PhiMatchesTheModelWithTheCouplingEliminatedByHand) {
-  const Robot robot = Robot::FromXml(CoupledRobot(kCoupling), "coupled robot");
+  Robot robot = Robot::FromXml(CoupledRobot(kCoupling), "coupled robot");
   const mjModel* m = robot.model();
   ASSERT_EQ(m->nv, 8);
   Eigen::VectorXd qpos = Eigen::Map<const Eigen::VectorXd>(m->qpos0, m->nq);
@@ -55,7 +55,7 @@ TEST(EqualityConstraintsTest, PhiMatchesTheModelWithTheCouplingEliminatedByHand)
 }
 
 TEST(EqualityConstraintsTest, TheRateTermMatchesFiniteDifferences) {
-  const Robot robot = Robot::FromXml(CoupledRobot(kCoupling), "coupled robot");
+  Robot robot = Robot::FromXml(CoupledRobot(kCoupling), "coupled robot");
   const mjModel* m = robot.model();
   Eigen::VectorXd qpos = Eigen::Map<const Eigen::VectorXd>(m->qpos0, m->nq);
   qpos[7] = -0.3;
@@ -77,7 +77,7 @@ TEST(EqualityConstraintsTest, TheRateTermMatchesFiniteDifferences) {
 
 TEST(EqualityConstraintsTest, InactiveCouplingsAddNoRows) {
   const std::string inactive = R"(<joint joint1="b" joint2="a" active="false"/>)";
-  const Robot robot = Robot::FromXml(CoupledRobot(inactive), "robot");
+  Robot robot = Robot::FromXml(CoupledRobot(inactive), "robot");
   CheckEqualityConstraints(robot.model(), "robot");
   EXPECT_EQ(ActiveEqualityCount(robot.model()), 0);
   const Eigen::VectorXd qpos = Eigen::Map<const Eigen::VectorXd>(robot.model()->qpos0, 9);
@@ -89,7 +89,7 @@ TEST(EqualityConstraintsTest, InactiveCouplingsAddNoRows) {
 
 TEST(EqualityConstraintsTest, OtherEqualityTypesAreOneErrorNamingTheConstraint) {
   const std::string weld = R"(<weld name="glue" body1="arm_a" body2="arm_b"/>)";
-  const Robot robot = Robot::FromXml(CoupledRobot(weld), "welded robot");
+  Robot robot = Robot::FromXml(CoupledRobot(weld), "welded robot");
   try {
     CheckEqualityConstraints(robot.model(), "welded robot");
     FAIL() << "a weld was accepted";

@@ -19,14 +19,14 @@ void ExpectSame(const char* what, const mjtNum* a, const mjtNum* b, int n) {
   for (int i = 0; i < n; ++i) EXPECT_NEAR(a[i], b[i], kTolerance) << what << "[" << i << "]";
 }
 
-const Robot& RobotA() {
-  static const Robot robot = Robot::Load(HBAL_SOURCE_DIR "/mjcf/humanoid.xml");
+Robot& RobotA() {
+  static Robot robot = Robot::Load(HBAL_SOURCE_DIR "/mjcf/humanoid.xml");
   return robot;
 }
 
 TEST(RobotGeneratorTest, DefaultsReproduceRobotA) {
   const GeneratedRobot generated = GenerateHumanoid(HumanoidDesign{}, "test");
-  const Robot robot = Robot::FromXml(generated.xml, "generated");
+  Robot robot = Robot::FromXml(generated.xml, "generated");
   const mjModel* a = RobotA().model();
   const mjModel* g = robot.model();
   ASSERT_EQ(g->nq, a->nq);
@@ -79,7 +79,7 @@ TEST(RobotGeneratorTest, DefaultsReproduceRobotA) {
 TEST(RobotGeneratorTest, LongerSolesMoveOnlyTheToes) {
   HumanoidDesign design;
   design.foot_length = 0.26;
-  const Robot robot = Robot::FromXml(GenerateHumanoid(design, "test").xml, "generated");
+  Robot robot = Robot::FromXml(GenerateHumanoid(design, "test").xml, "generated");
   const int sole = mj_name2id(robot.model(), mjOBJ_GEOM, "left_foot_sole");
   const int sole_a = mj_name2id(RobotA().model(), mjOBJ_GEOM, "left_foot_sole");
   EXPECT_NEAR(robot.model()->geom_size[3 * sole], 0.13, kTolerance);
@@ -93,7 +93,7 @@ TEST(RobotGeneratorTest, MassAndHeightScaleTheSegments) {
   HumanoidDesign design;
   design.mass = 90;
   design.height = 1.8;
-  const Robot robot = Robot::FromXml(GenerateHumanoid(design, "test").xml, "generated");
+  Robot robot = Robot::FromXml(GenerateHumanoid(design, "test").xml, "generated");
   // masses are rounded to 1e-6 kg per body: 32 bodies, so well under 1e-4
   EXPECT_NEAR(robot.TotalMass(), 90.0, 1e-4);
   const int chest = robot.BodyId("chest");

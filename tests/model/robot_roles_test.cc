@@ -40,7 +40,7 @@ std::string RenamedRobotA() {
   return xml;
 }
 
-RobotRoles RolesAt(const Robot& robot, const std::vector<std::string>& legs,
+RobotRoles RolesAt(Robot& robot, const std::vector<std::string>& legs,
                    const RoleNames& names = {}) {
   mjData* d = robot.data();
   const Eigen::VectorXd qpos = robot.PoseQpos(robot.KeyframeNames().empty() ? "default"
@@ -51,7 +51,7 @@ RobotRoles RolesAt(const Robot& robot, const std::vector<std::string>& legs,
 }
 
 TEST(RobotRolesTest, RobotAsRolesAreItsPelvisChestAndKnees) {
-  const Robot robot = Robot::Load(testing::HumanoidPath());
+  Robot robot = Robot::Load(testing::HumanoidPath());
   const RobotRoles roles = RolesAt(robot, {"left_foot", "right_foot"});
   EXPECT_EQ(robot.BodyName(roles.base), "pelvis");
   EXPECT_EQ(robot.BodyName(roles.torso), "chest");
@@ -63,7 +63,7 @@ TEST(RobotRolesTest, RobotAsRolesAreItsPelvisChestAndKnees) {
 }
 
 TEST(RobotRolesTest, MujocosHumanoidHasItsTorsoAsBaseAndKneesBendingNegative) {
-  const Robot robot = Robot::Load("/usr/share/mujoco/model/humanoid/humanoid.xml");
+  Robot robot = Robot::Load("/usr/share/mujoco/model/humanoid/humanoid.xml");
   const RobotRoles roles = RolesAt(robot, {"left_foot", "right_foot"});
   // the free joint is on "torso", the heaviest of it, head and arms
   EXPECT_EQ(robot.BodyName(roles.base), "torso");
@@ -76,7 +76,7 @@ TEST(RobotRolesTest, MujocosHumanoidHasItsTorsoAsBaseAndKneesBendingNegative) {
 }
 
 TEST(RobotRolesTest, NamedRolesOverrideTheRulesAndUnknownNamesSayWhatToSet) {
-  const Robot robot = Robot::Load(testing::HumanoidPath());
+  Robot robot = Robot::Load(testing::HumanoidPath());
   RoleNames names;
   names.torso = "head";
   names.knees = {"left_hip_pitch"};
@@ -101,7 +101,7 @@ TEST(RobotRolesTest, NamedRolesOverrideTheRulesAndUnknownNamesSayWhatToSet) {
 TEST(RobotRolesTest, ALegWithoutALateralHingeNamesTheKneesSetting) {
   // robot A's knees and ankle/hip pitches turned about x: no lateral hinge is left on the legs
   std::string xml = Replace(ReadFile(testing::HumanoidPath()), "axis=\"0 1 0\"", "axis=\"1 0 0\"");
-  const Robot robot = Robot::FromXml(xml, "rolled robot");
+  Robot robot = Robot::FromXml(xml, "rolled robot");
   try {
     RolesAt(robot, {"left_foot", "right_foot"});
     FAIL() << "a leg without a knee was accepted";
@@ -115,8 +115,8 @@ TEST(RobotRolesTest, ALegWithoutALateralHingeNamesTheKneesSetting) {
 // the pose generators on robot A with its bodies and knees renamed: the same poses, since the
 // rules find the same bodies and joints (the same arithmetic in the same order: exact)
 TEST(RobotRolesTest, PoseGeneratorsWorkOnARobotWithoutPelvisOrChest) {
-  const Robot original = Robot::Load(testing::HumanoidPath());
-  const Robot renamed = Robot::FromXml(RenamedRobotA(), "renamed robot A");
+  Robot original = Robot::Load(testing::HumanoidPath());
+  Robot renamed = Robot::FromXml(RenamedRobotA(), "renamed robot A");
   ASSERT_LT(mj_name2id(renamed.model(), mjOBJ_BODY, "pelvis"), 0);
   ASSERT_LT(mj_name2id(renamed.model(), mjOBJ_BODY, "chest"), 0);
   std::vector<PoseSpec> specs(4);

@@ -28,7 +28,7 @@ std::string ReadFile(const std::string& path) {
 }
 
 // the contact points of the bodies at qpos: lowest and highest height
-std::pair<double, double> SoleHeights(const Robot& robot, const Eigen::VectorXd& qpos,
+std::pair<double, double> SoleHeights(Robot& robot, const Eigen::VectorXd& qpos,
                                       const std::vector<int>& bodies) {
   mjData* d = robot.data();
   Eigen::Map<Eigen::VectorXd>(d->qpos, robot.nq()) = qpos;
@@ -43,7 +43,7 @@ std::pair<double, double> SoleHeights(const Robot& robot, const Eigen::VectorXd&
   return {low, high};
 }
 
-void ExpectStands(const Robot& robot, const std::vector<int>& feet, const StandPose& stand,
+void ExpectStands(Robot& robot, const std::vector<int>& feet, const StandPose& stand,
                   double knee_bend) {
   const mjModel* m = robot.model();
   // level soles: the pose ik keeps the feet as they are in qpos0 to 1e-12
@@ -73,7 +73,7 @@ void ExpectStands(const Robot& robot, const std::vector<int>& feet, const StandP
 }
 
 TEST(StandPoseTest, MujocosHumanoidStandsOnItsCapsuleFeet) {
-  const Robot robot = Robot::Load(kMujocoHumanoid);
+  Robot robot = Robot::Load(kMujocoHumanoid);
   const std::vector<int> feet = robot.BodyIds({"left_foot", "right_foot"});
   const StandPose stand = FindStandPose(robot, feet);
   ExpectStands(robot, feet, stand, 0.3);
@@ -82,7 +82,7 @@ TEST(StandPoseTest, MujocosHumanoidStandsOnItsCapsuleFeet) {
 }
 
 TEST(StandPoseTest, RobotAStandsWithAnyKneeBend) {
-  const Robot robot = Robot::Load(testing::HumanoidPath());
+  Robot robot = Robot::Load(testing::HumanoidPath());
   const std::vector<int> feet = robot.BodyIds({"left_foot", "right_foot"});
   // straight legs (0) cannot bring its com 4.9 cm forward without bending a knee backwards
   for (double bend : {0.3, 0.6}) {
@@ -98,7 +98,7 @@ TEST(StandPoseTest, SolesNotLevelInQpos0AskForAKeyframe) {
   std::string xml = ReadFile(testing::HumanoidPath());
   const std::string sole = "<geom name=\"left_foot_sole\" class=\"sole\"";
   xml.replace(xml.find(sole), sole.size(), sole + " euler=\"0 0.05 0\"");
-  const Robot robot = Robot::FromXml(xml, "tilted robot");
+  Robot robot = Robot::FromXml(xml, "tilted robot");
   try {
     FindStandPose(robot, robot.BodyIds({"left_foot", "right_foot"}));
     FAIL() << "a tilted sole stood";
@@ -116,7 +116,7 @@ TEST(StandPoseTest, NoFloorSaysHowToAddOne) {
   xml.replace(xml.find(floor), floor.size(),
               "<geom name=\"floor\" contype=\"0\" conaffinity=\"0\"");
   // its textures are builtin (no files), so it compiles from memory as well
-  const Robot robot = Robot::FromXml(xml, "floorless humanoid");
+  Robot robot = Robot::FromXml(xml, "floorless humanoid");
   try {
     FindStandPose(robot, robot.BodyIds({"left_foot", "right_foot"}));
     FAIL() << "a robot without a floor stood";

@@ -18,7 +18,7 @@ constexpr int kHeight = 120;
 constexpr int kFrames = 7;
 
 // state i: the right arm raised by 0.2 i rad, after mj_forward; its time text
-void Pose(const Robot& robot, int i) {
+void Pose(Robot& robot, int i) {
   const mjModel* m = robot.model();
   mjData* d = robot.data();
   mj_resetDataKeyframe(m, d, mj_name2id(m, mjOBJ_KEY, "upright"));
@@ -36,7 +36,7 @@ struct Sunk {
   std::vector<Image> images;
 };
 
-Sunk DrawOnThreads(const Robot& robot, int threads) {
+Sunk DrawOnThreads(Robot& robot, int threads) {
   Sunk sunk;
   RenderThread render(
       robot.model(), kWidth, kHeight, "side",

@@ -34,7 +34,7 @@ std::set<std::string> Files(const std::string& folder) {
 
 // the recorder stepped as a run steps it: 1 ms steps from 0 to duration, the time accumulated
 // like mjData.time (so 0.05 is 0.05000000000000003: the half-step slack decides)
-RecorderOutput Record(const Robot& robot, const RenderSpec& spec, const std::string& folder,
+RecorderOutput Record(Robot& robot, const RenderSpec& spec, const std::string& folder,
                       double duration, int render_threads = 2) {
   ScenarioRecorder recorder(robot.model(), spec, folder, 1e-3, nullptr, render_threads);
   double time = 0;
@@ -47,7 +47,7 @@ RecorderOutput Record(const Robot& robot, const RenderSpec& spec, const std::str
 }
 
 TEST(ScenarioRecorderTest, SnapshotsAtTheirIntervalNamedByTime) {
-  const Robot robot = testing::UprightHumanoid();
+  Robot robot = testing::UprightHumanoid();
   const testing::ScopedTempDir folder("recorder");
   RenderSpec spec;
   spec.snapshot_every = 0.05;
@@ -74,7 +74,7 @@ TEST(ScenarioRecorderTest, SnapshotsAtTheirIntervalNamedByTime) {
 }
 
 TEST(ScenarioRecorderTest, VideoFramesAndSnapshotsShareRendersWhenTheyCoincide) {
-  const Robot robot = testing::UprightHumanoid();
+  Robot robot = testing::UprightHumanoid();
   const testing::ScopedTempDir folder("recorder");
   RenderSpec spec;
   spec.snapshot_every = 0.05;
@@ -151,7 +151,7 @@ TEST(ScenarioRecorderTest, TheRunsNumbersDoNotDependOnRendering) {
   ASSERT_GT(unrendered.rows.size(), 250u);
   for (int threads : {0, 2}) {
     const testing::ScopedTempDir folder("recorder");
-    const Robot robot = Robot::Load(scenario.robot);
+    Robot robot = Robot::Load(scenario.robot);
     ScenarioRecorder recorder(robot.model(), scenario.render, folder.path(),
                               robot.model()->opt.timestep, nullptr, threads);
     RunCallbacks callbacks;

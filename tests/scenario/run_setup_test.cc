@@ -54,8 +54,8 @@ expect:
 TEST(RunSetupTest, TwoControllersInOrderWithTheirBodies) {
   const testing::ScopedTempDir folder("run_setup");
   const Scenario scenario = Load(folder, kTwoControllers);
-  const RunSetup setup = BuildRunSetup(scenario);
-  const Robot& robot = setup.robot;
+  RunSetup setup = BuildRunSetup(scenario);
+  Robot& robot = setup.robot;
   EXPECT_EQ(setup.root_body, robot.BodyId("pelvis"));
   ASSERT_EQ(setup.models.size(), 2u);
   ASSERT_EQ(setup.controllers.size(), 2u);

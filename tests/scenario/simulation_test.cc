@@ -322,7 +322,7 @@ controllers:
   EXPECT_EQ(json["switches"][0]["kind"], "pose");
   // the second pose starts from the first one: its com is 2 cm to the left (ik meets 1e-8)
   ASSERT_EQ(r.models.size(), 2u);
-  auto com = [](const Robot& robot, const Eigen::VectorXd& qpos) {
+  auto com = [](Robot& robot, const Eigen::VectorXd& qpos) {
     mjData* d = robot.data();
     Eigen::Map<Eigen::VectorXd>(d->qpos, robot.model()->nq) = qpos;
     mj_kinematics(robot.model(), d);
