@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # the README as written: every repository path it or a page of docs/ names exists, every figure
-# they show exists, its scenario example passes `hbal check` and its study example loads (issue 22,
+# they show exists, its scenario example passes `hbal check`, its study example loads, and every
+# hbal command of its shell blocks runs as written with the exit code it states (issue 22,
 # items 1 and 2).
 set -u
 hbal=$1
@@ -49,5 +50,54 @@ if "$hbal" study "$tmp/studies.yaml" --slurm --dry-run --out "$tmp/study" > "$tm
   echo "ok   the README's study example loads ($(cat "$tmp/study.log"))"
 else
   echo "FAIL the README's study example:"; cat "$tmp/study.log"; fail=1
+fi
+# every hbal command of the README's shell blocks, run as written from a folder holding the
+# repository's scenarios, studies and models (runs without pictures: --no-render --no-plots;
+# the study only written as a job script: its 26 points take minutes). the exit code each must
+# give is the one the README states beside it: 1 for the 230 N push ("the run exits 1") and for
+# the trunk push on 0.26 m soles (a file asserting robot A's fall), 0 for the rest
+work=$tmp/work
+mkdir -p "$work"
+for d in scenarios studies mjcf; do ln -s "$repo/$d" "$work/$d"; done
+python3 - "$readme" > "$tmp/commands" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+for block in re.findall(r"^```sh\n(.*?)^```", text, re.S | re.M):
+    for line in block.splitlines():
+        if line.startswith("build/hbal "): print(line)
+PY
+count=0
+while IFS= read -r line; do
+  count=$((count + 1))
+  # the line's words as the shell would split them ($PWD expanded, quotes removed)
+  mapfile -t words < <(cd "$work" && python3 -c '
+import os, shlex, sys
+print("\n".join(shlex.split(sys.argv[1].replace("$PWD", os.getcwd()))))' "$line")
+  words=("${words[@]:1}")
+  case "${words[0]}" in
+    run) words+=(--no-render --no-plots) ;;
+    study) words+=(--slurm --dry-run --out "$tmp/readme_study") ;;
+  esac
+  expected=0
+  case "$line" in *"force=[230"*|*"generate: {foot_length: 0.26}"*) expected=1 ;; esac
+  (cd "$work" && "$hbal" "${words[@]}") > "$tmp/cmd.log" 2>&1
+  rc=$?
+  if [ "$rc" -ne "$expected" ]; then
+    echo "FAIL README command exits $rc, the README says $expected: $line"; tail -3 "$tmp/cmd.log"
+    fail=1
+  elif [ "${words[0]}" = limit ]; then
+    # "about 205 N here": the bisection's 1 N tolerance plus 5 N of rounding in "about"
+    limit=$(grep -oE 'largest survived [0-9.]+' "$tmp/cmd.log" | grep -oE '[0-9.]+$')
+    if python3 -c "import sys; sys.exit(0 if abs(float('${limit:-0}') - 205) <= 6 else 1)"; then
+      echo "ok   README: $line (largest survived $limit)"
+    else
+      echo "FAIL README says about 205 N, the limit is ${limit:-missing}: $line"; fail=1
+    fi
+  else
+    echo "ok   README (exit $rc): $line"
+  fi
+done < "$tmp/commands"
+if [ "$count" -lt 8 ]; then
+  echo "FAIL found $count hbal commands in the README's shell blocks, expected at least 8"; fail=1
 fi
 exit $fail
