@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -25,6 +26,30 @@ bool InsidePyramids(const Eigen::VectorXd& forces) {
     if (f.z() < 0 || std::max(std::abs(f.x()), std::abs(f.y())) > kFriction * f.z()) return false;
   }
   return true;
+}
+
+// Sᵀ's factorisations: Z, the generalized directions no actuator reaches (the floating base for
+// a humanoid), from its svd, and its complete orthogonal decomposition for τ. Sᵀ of joint motors
+// is the same at every pose, and a derivation asks for τ at some 40 poses: the factors are kept
+// per thread and made again only when Sᵀ changes (compared to the bit, so τ is the same as
+// when they were made every call)
+struct ActuationFactors {
+  Eigen::MatrixXd st;
+  Eigen::MatrixXd z;
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod;
+};
+
+const ActuationFactors& FactorsOf(const Eigen::MatrixXd& st) {
+  thread_local ActuationFactors factors;
+  const bool same = factors.st.rows() == st.rows() && factors.st.cols() == st.cols() &&
+                    std::memcmp(factors.st.data(), st.data(), sizeof(double) * st.size()) == 0;
+  if (same && factors.st.size() > 0) return factors;
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(st, Eigen::ComputeFullU);
+  svd.setThreshold(1e-9);
+  factors.z = svd.matrixU().rightCols(st.rows() - svd.rank());
+  factors.cod.compute(st);
+  factors.st = st;
+  return factors;
 }
 
 // the least-norm point forces that balance the unactuated rows with every point in its
@@ -52,7 +77,6 @@ ContactTorque ContactTorqueOn(const mjModel* m, mjData* d, const Eigen::VectorXd
                               const Eigen::VectorXd& qvel, const Eigen::VectorXd& qacc,
                               const std::vector<int>& contact_bodies,
                               const std::vector<ContactSurface>* carried) {
-  const int nv = m->nv;
   ConstrainedDynamics dyn = ComputeConstrainedDynamics(m, d, qpos, qvel, contact_bodies);
   // the surfaces found at qpos, or the given ones carried there
   std::vector<ContactSurface> surfaces;
@@ -65,9 +89,8 @@ ContactTorque ContactTorqueOn(const mjModel* m, mjData* d, const Eigen::VectorXd
   Eigen::MatrixXd corner_jac = ContactPointJacobian(m, d, surfaces);
 
   // Z: the generalized directions no actuator reaches (the floating base for a humanoid)
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd(dyn.St, Eigen::ComputeFullU);
-  svd.setThreshold(1e-9);
-  Eigen::MatrixXd z = svd.matrixU().rightCols(nv - svd.rank());
+  const ActuationFactors& actuation = FactorsOf(dyn.St);
+  const Eigen::MatrixXd& z = actuation.z;
 
   // least-norm point forces balancing the unactuated rows of eq. (4)
   Eigen::VectorXd load = dyn.M * qacc + dyn.h;
@@ -109,7 +132,7 @@ ContactTorque ContactTorqueOn(const mjModel* m, mjData* d, const Eigen::VectorXd
         z.transpose() * load - z.transpose() * (corner_jac.transpose() * forces));
     actuated -= equality_jac.transpose() * result.equality_forces;
   }
-  result.tau = dyn.St.completeOrthogonalDecomposition().solve(actuated);
+  result.tau = actuation.cod.solve(actuated);
   result.acceleration_residual = (dyn.Acceleration(result.tau) - qacc).norm();
 
   result.min_normal_force = forces.size() ? std::numeric_limits<double>::infinity() : 0.0;

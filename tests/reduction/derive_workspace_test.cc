@@ -3,6 +3,8 @@
 #include "reduction/derive_workspace.h"
 
 #include <atomic>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -64,6 +66,33 @@ TEST(DeriveWorkspaceTest, AWorkspaceServesOnlyItsRobot) {
   DeriveWorkspace workspace(other, 2);
   EXPECT_THROW(DeriveReducedModel(robot, robot.PoseQpos("upright"), BothFeet(2), &workspace),
                Error);
+}
+
+// τ at the ~40 poses of a derivation reuses the factorisations of Sᵀ while Sᵀ is the same to the
+// bit (holding_torque.cc): a robot with other gears in between must not be served the first
+// one's, and the first one's τ₀ is the same to the bit before and after
+TEST(DeriveWorkspaceTest, HoldingTorqueFactorsFollowSt) {
+  Robot robot = Robot::Load(testing::HumanoidPath());
+  std::stringstream text;
+  text << std::ifstream(testing::HumanoidPath()).rdbuf();
+  std::string geared = text.str();
+  int replaced = 0;
+  for (size_t at = geared.find("gear=\"1\""); at != std::string::npos;
+       at = geared.find("gear=\"1\"", at)) {
+    geared.replace(at, 8, "gear=\"2\"");
+    ++replaced;
+  }
+  ASSERT_GT(replaced, 0);
+  Robot doubled = Robot::FromXml(geared, "humanoid_gear_2", testing::HumanoidPath());
+  const Eigen::VectorXd upright = robot.PoseQpos("upright");
+  const std::vector<int> feet = robot.BodyIds({"left_foot", "right_foot"});
+  const ContactTorque first = ComputeHoldingTorque(robot.model(), robot.data(), upright, feet);
+  const ContactTorque other =
+      ComputeHoldingTorque(doubled.model(), doubled.data(), upright, feet);
+  const ContactTorque again = ComputeHoldingTorque(robot.model(), robot.data(), upright, feet);
+  ExpectSameBits(again.tau, first.tau, "tau0 after another robot's");
+  // twice the gear, half the torque (to round-off: 1e-9 of the largest torque)
+  EXPECT_LT((2 * other.tau - first.tau).norm(), 1e-9 * first.tau.cwiseAbs().maxCoeff());
 }
 
 TEST(LinearizeAlongModesTest, AgreesWithTheWholeLinearizationAlongTheModes) {
