@@ -1,5 +1,8 @@
 #include "model/constrained_dynamics.h"
 
+#include <cmath>
+#include <utility>
+
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
@@ -42,6 +45,45 @@ Eigen::VectorXd ContactJacobianRate(const mjModel* m, const mjData* d,
     rate.segment<3>(6 * i + 3) = alpha;
   }
   return rate;
+}
+
+// M⁻¹'s lower triangle from mujoco's factor M = Lᵀ D L (qLD after mj_factorM: D_k at
+// dof_Madr[k], then L(k, a) for k's ancestors a, nearest first): M⁻¹ = Sᵀ S with
+// S = D^-1/2 L⁻ᵀ, whose column i is zero but on i and its ancestors (the tree's sparsity: a few
+// entries), then one symmetric product
+Eigen::MatrixXd InverseInertiaLower(const mjModel* m, const mjData* d) {
+  const int nv = m->nv;
+  // column i of L⁻ᵀ solves Lᵀ x = e_i, from i upwards, each entry scaled by D_r^-1/2 once it is
+  // final (the entries below r on the path have all been used)
+  Eigen::MatrixXd s = Eigen::MatrixXd::Zero(nv, nv);
+  for (int i = 0; i < nv; ++i) {
+    double* column = s.col(i).data();
+    column[i] = 1;
+    for (int r = i; r >= 0; r = m->dof_parentid[r]) {
+      const mjtNum* l = d->qLD + m->dof_Madr[r] + 1;
+      for (int a = m->dof_parentid[r]; a >= 0; a = m->dof_parentid[a]) {
+        column[a] -= *l++ * column[r];
+      }
+      column[r] *= d->qLDiagSqrtInv[r];
+    }
+  }
+  Eigen::MatrixXd m_inv = Eigen::MatrixXd::Zero(nv, nv);
+  m_inv.selfadjointView<Eigen::Lower>().rankUpdate(s.transpose());
+  return m_inv;
+}
+
+// M dense from mujoco's sparse qM (the copy mj_fullM makes: the diagonal at dof_Madr[i], then
+// M(i, a) for i's ancestors a, nearest first)
+void DenseInertia(const mjModel* m, const mjData* d, Eigen::MatrixXd* dense) {
+  const int nv = m->nv;
+  dense->setZero(nv, nv);
+  for (int i = 0; i < nv; ++i) {
+    const mjtNum* entry = d->qM + m->dof_Madr[i];
+    for (int j = i; j >= 0; j = m->dof_parentid[j]) {
+      (*dense)(i, j) = *entry;
+      (*dense)(j, i) = *entry++;
+    }
+  }
 }
 
 // the active joint couplings' rows below the contact rows of J_C (and J̇_C θ̇)
@@ -113,10 +155,8 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
     if (all) mj_fwdVelocity(m, d);
   }
 
-  // eq. (4): M θ̈ + h = Sᵀ τ + J_Cᵀ f_C
-  RowMatrix dense(nv, nv);
-  mj_fullM(m, dense.data(), d->qM);
-  dyn.M = dense;
+  // eq. (4): M θ̈ + h = Sᵀ τ + J_Cᵀ f_C (Φ alone does not need M dense)
+  if (all) DenseInertia(m, d, &dyn.M);
   if (all) {
     dyn.h = Eigen::Map<const Eigen::VectorXd>(d->qfrc_bias, nv) -
             Eigen::Map<const Eigen::VectorXd>(d->qfrc_passive, nv);
@@ -128,23 +168,30 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
   if (m->neq > 0) AppendEqualityRows(m, qpos, qvel, all, &dyn);
   if (terms == DynamicsTerms::kEquationOfMotion) return dyn;
 
-  // eq. (7) with the cholesky factor of M; J_C M⁻¹ J_Cᵀ is factored, never inverted
-  Eigen::LLT<Eigen::MatrixXd> m_llt(dyn.M);
-  if (m_llt.info() != Eigen::Success) throw Error("dynamics: M is not positive definite");
-  Eigen::MatrixXd m_inv = m_llt.solve(Eigen::MatrixXd::Identity(nv, nv));
-  if (dyn.Jc.rows() == 0) {
-    dyn.Phi = m_inv;
-  } else {
-    Eigen::MatrixXd x = m_llt.solve(dyn.Jc.transpose());  // M⁻¹ J_Cᵀ
-    Eigen::LLT<Eigen::MatrixXd> a_llt(dyn.Jc * x);         // J_C M⁻¹ J_Cᵀ
+  // eq. (7) from mujoco's sparse factor of M (InverseInertiaLower); J_C M⁻¹ J_Cᵀ is factored,
+  // never inverted
+  if (m->ntendon == 0) mj_factorM(m, d);  // else mj_fwdPosition did
+  for (int i = 0; i < nv; ++i) {
+    const double pivot = d->qLD[m->dof_Madr[i]];
+    if (!(pivot > 0) || !std::isfinite(pivot)) throw Error("dynamics: M is not positive definite");
+  }
+  Eigen::MatrixXd m_inv = InverseInertiaLower(m, d);
+  if (dyn.Jc.rows() > 0) {
+    // M⁻¹ J_Cᵀ
+    const Eigen::MatrixXd x = m_inv.selfadjointView<Eigen::Lower>() * dyn.Jc.transpose();
+    Eigen::LLT<Eigen::MatrixXd> a_llt(dyn.Jc * x);  // J_C M⁻¹ J_Cᵀ = L Lᵀ
     if (a_llt.info() != Eigen::Success) {
       throw Error("dynamics: the contact constraints are not independent at this pose "
                   "(J_C is rank-deficient)");
     }
-    dyn.Phi = m_inv - x * a_llt.solve(x.transpose());
+    // M⁻¹ J_Cᵀ (J_C M⁻¹ J_Cᵀ)⁻¹ J_C M⁻¹ = Wᵀ W with W = L⁻¹ J_C M⁻¹
+    const Eigen::MatrixXd w = a_llt.matrixL().solve(x.transpose());
+    m_inv.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1);
     if (all) dyn.phi = -x * a_llt.solve(dyn.Jcdot_qvel);
   }
-  dyn.Phi = (0.5 * (dyn.Phi + dyn.Phi.transpose())).eval();
+  // one triangle, copied to the other: Φ is symmetric to the last bit
+  m_inv.triangularView<Eigen::StrictlyUpper>() = m_inv.transpose();
+  dyn.Phi = std::move(m_inv);
   if (all) {
     if (dyn.Jc.rows() == 0) dyn.phi = Eigen::VectorXd::Zero(nv);
     dyn.phi -= dyn.Phi * dyn.h;

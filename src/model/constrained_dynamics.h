@@ -26,8 +26,9 @@ struct ConstrainedDynamics {
   Eigen::VectorXd Acceleration(const Eigen::VectorXd& tau) const { return Phi * St * tau + phi; }
 };
 
-// which terms to compute: Φ needs M, J_C; φ needs h and J̇_C θ̇ too; the equation of motion is
-// M, h, Sᵀ, J_C and J̇_C θ̇ without Φ, φ (what the torque optimisation needs)
+// which terms to compute: Φ needs J_C and mujoco's sparse factor of M (M dense is left empty);
+// φ needs h and J̇_C θ̇ too; the equation of motion is M, h, Sᵀ, J_C and J̇_C θ̇ without Φ, φ (what
+// the torque optimisation needs)
 enum class DynamicsTerms { kPhiOnly, kAll, kEquationOfMotion };
 
 // evaluates eqs. (4)-(7) at (qpos, qvel); each contact body adds 6 world-frame rows at its

@@ -1,5 +1,6 @@
 #include "model/constrained_dynamics.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -103,6 +104,37 @@ TEST_F(ConstrainedDynamicsTest, PhiIsSymmetricPsdAndAnnihilatesTheContacts) {
     // J_C Φ = 0 (eq. 7), relative to |J_C| |Φ|
     double relative = (dyn.Jc * dyn.Phi).norm() / (dyn.Jc.norm() * dyn.Phi.norm());
     EXPECT_LE(relative, 1e-9);
+  }
+}
+
+// Φ and φ come from mujoco's sparse factor of M (M⁻¹ = SᵀS); they must be those of eq. (7)
+// written out with a dense cholesky of M, to round-off: 1e-12 of the largest entry (both are
+// backward stable; M's condition number here is ~1e4)
+TEST_F(ConstrainedDynamicsTest, PhiFromTheSparseFactorIsTheDenseFormula) {
+  std::mt19937 rng(11);
+  const std::vector<std::vector<int>> contacts = {both_feet_, robot_.BodyIds({"left_foot"}), {}};
+  for (const VectorXd& qpos : Poses()) {
+    const VectorXd qvel = RandomVector(38, 0.5, rng);
+    for (const std::vector<int>& bodies : contacts) {
+      const ConstrainedDynamics dyn = Dynamics(qpos, qvel, bodies);
+      Eigen::LLT<MatrixXd> m_llt(dyn.M);
+      ASSERT_EQ(m_llt.info(), Eigen::Success);
+      MatrixXd phi = m_llt.solve(MatrixXd::Identity(38, 38));
+      VectorXd phi_vector = VectorXd::Zero(38);
+      if (!bodies.empty()) {
+        const MatrixXd x = m_llt.solve(dyn.Jc.transpose());
+        Eigen::LLT<MatrixXd> a_llt(dyn.Jc * x);
+        phi -= x * a_llt.solve(x.transpose());
+        phi_vector = -x * a_llt.solve(dyn.Jcdot_qvel);
+      }
+      phi_vector -= phi * dyn.h;
+      const double scale = phi.cwiseAbs().maxCoeff();
+      EXPECT_LE((dyn.Phi - phi).cwiseAbs().maxCoeff(), 1e-12 * scale) << bodies.size();
+      EXPECT_LE((dyn.phi - phi_vector).cwiseAbs().maxCoeff(),
+                1e-12 * std::max(1.0, phi_vector.cwiseAbs().maxCoeff()))
+          << bodies.size();
+      EXPECT_EQ((dyn.Phi - dyn.Phi.transpose()).norm(), 0.0);
+    }
   }
 }
 
