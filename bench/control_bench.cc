@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "allocation_count.h"
 #include "shoulder_push.h"
 
 namespace hbal {
@@ -24,6 +25,7 @@ void BM_ControllerTick(benchmark::State& state, const std::string& solver) {
   mju_copy(d->qpos, push.qpos[0].data(), m->nq);
   bench.controller->Reset(d);
   int i = 0;
+  const long allocations = AllocationCount();
   for (auto _ : state) {
     mju_copy(d->qpos, push.qpos[i].data(), m->nq);
     mju_copy(d->qvel, push.qvel[i].data(), m->nv);
@@ -32,6 +34,9 @@ void BM_ControllerTick(benchmark::State& state, const std::string& solver) {
     i = (i + 1) % steps;
   }
   state.counters["failed_solves"] = bench.controller->failed_solves();
+  // heap allocations per tick (malloc, calloc, realloc; the timing loop's own are none)
+  state.counters["allocations"] =
+      static_cast<double>(AllocationCount() - allocations) / state.iterations();
 }
 BENCHMARK_CAPTURE(BM_ControllerTick, active_set, std::string("active_set"))
     ->Iterations(300 * Passes("active_set"))

@@ -3,6 +3,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "allocation_count.h"
+
 #include "model/constrained_dynamics.h"
 #include "model/robot.h"
 
@@ -18,11 +20,14 @@ void BM_PhiAtOnePose(benchmark::State& state) {
   std::vector<int> feet = robot.BodyIds({"left_foot", "right_foot"});
   Eigen::VectorXd qpos = robot.PoseQpos("upright");
   Eigen::VectorXd qvel = Eigen::VectorXd::Zero(robot.nv());
+  const long allocations = AllocationCount();
   for (auto _ : state) {
     ConstrainedDynamics dyn = ComputeConstrainedDynamics(robot.model(), robot.data(), qpos, qvel,
                                                          feet, DynamicsTerms::kPhiOnly);
     benchmark::DoNotOptimize(dyn.Phi.data());
   }
+  state.counters["allocations"] =
+      static_cast<double>(AllocationCount() - allocations) / state.iterations();
 }
 BENCHMARK(BM_PhiAtOnePose)->Unit(benchmark::kMicrosecond);
 

@@ -43,7 +43,7 @@ void BM_ShoulderPushRealtime(benchmark::State& state, bool render) {
   // the pictures go to a fresh folder, removed with them when the benchmark ends
   const testing::ScopedTempDir temp("bench_render");
   const std::string folder = temp.path();
-  double simulated = 0, wall = 0;
+  double simulated = 0, wall = 0, render_busy = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
     std::unique_ptr<Robot> render_robot;
@@ -60,7 +60,7 @@ void BM_ShoulderPushRealtime(benchmark::State& state, bool render) {
       };
     }
     RunResult result = RunScenario(scenario, callbacks);
-    if (recorder) recorder->Finish();
+    if (recorder) render_busy += recorder->Finish().render_seconds;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     state.SetIterationTime(seconds);
@@ -69,6 +69,8 @@ void BM_ShoulderPushRealtime(benchmark::State& state, bool render) {
   }
   if (render) std::filesystem::remove_all(folder);
   state.counters["realtime_factor"] = simulated / wall;
+  // the share of the wall time the render thread was drawing, writing or encoding
+  if (render) state.counters["render_busy"] = render_busy / wall;
 }
 BENCHMARK_CAPTURE(BM_ShoulderPushRealtime, no_render, false)
     ->Iterations(1)
