@@ -50,7 +50,7 @@ Eigen::VectorXd ContactJacobianRate(const mjModel* m, const mjData* d,
 // M⁻¹'s lower triangle from mujoco's factor M = Lᵀ D L (qLD after mj_factorM: D_k at
 // dof_Madr[k], then L(k, a) for k's ancestors a, nearest first): M⁻¹ = Sᵀ S with
 // S = D^-1/2 L⁻ᵀ, whose column i is zero but on i and its ancestors (the tree's sparsity: a few
-// entries), then one symmetric product
+// entries), then the lower triangle of SᵀS
 Eigen::MatrixXd InverseInertiaLower(const mjModel* m, const mjData* d) {
   const int nv = m->nv;
   // column i of L⁻ᵀ solves Lᵀ x = e_i, from i upwards, each entry scaled by D_r^-1/2 once it is
@@ -67,8 +67,13 @@ Eigen::MatrixXd InverseInertiaLower(const mjModel* m, const mjData* d) {
       column[r] *= d->qLDiagSqrtInv[r];
     }
   }
-  Eigen::MatrixXd m_inv = Eigen::MatrixXd::Zero(nv, nv);
-  m_inv.selfadjointView<Eigen::Lower>().rankUpdate(s.transpose());
+  // M⁻¹(i, j) = Σ_r S(r, i) S(r, j) over r ≤ j ≤ i (an ancestor's index is below its
+  // descendants'): the columns' heads, not the whole of SᵀS
+  Eigen::MatrixXd m_inv(nv, nv);
+  for (int j = 0; j < nv; ++j) {
+    const auto column_j = s.col(j).head(j + 1);
+    for (int i = j; i < nv; ++i) m_inv(i, j) = s.col(i).head(j + 1).dot(column_j);
+  }
   return m_inv;
 }
 
