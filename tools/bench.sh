@@ -62,9 +62,9 @@ for b in data["benchmarks"]:
 
 # issue 21's done-when, from the medians above
 scale = {"ns": 1e-3, "us": 1.0, "ms": 1e3, "s": 1e6}
-def micros(name):
+def micros(name, key="real_time"):
     b = medians.get(name)
-    return b["real_time"] * scale[b["time_unit"]] if b else None
+    return b[key] * scale[b["time_unit"]] if b else None
 def counter(name, key):
     b = medians.get(name)
     return b.get(key) if b else None
@@ -74,10 +74,18 @@ phi = micros("BM_PhiAtOnePose")
 rows = []
 def ratio(a, b):
     return a / b if a is not None and b else None
-def of(a, b):
-    return f" ({a:.3g} / {b:.3g} µs)" if a is not None and b else ""
-rows.append(("tick / mj_step", ratio(tick, step), "<=", 0.5, "", of(tick, step)))
-rows.append(("Φ / mj_step", ratio(phi, step), "<=", 0.5, "", of(phi, step)))
+# the medians' wall times, and their cpu times' ratio: a core shared with other work lengthens
+# the wall times of one benchmark more than another's
+step_cpu = micros("BM_MjStep", "cpu_time")
+def of(a, b, a_cpu):
+    if a is None or not b:
+        return ""
+    cpu = f"; cpu {a_cpu / step_cpu:.3g}" if a_cpu is not None and step_cpu else ""
+    return f" ({a:.3g} / {b:.3g} µs{cpu})"
+tick_cpu = micros("BM_ControllerTick/active_set/iterations:3000", "cpu_time")
+phi_cpu = micros("BM_PhiAtOnePose", "cpu_time")
+rows.append(("tick / mj_step", ratio(tick, step), "<=", 0.5, "", of(tick, step, tick_cpu)))
+rows.append(("Φ / mj_step", ratio(phi, step), "<=", 0.5, "", of(phi, step, phi_cpu)))
 render = "BM_ShoulderPushRealtime/render/iterations:1/repeats:3/manual_time"
 plain = "BM_ShoulderPushRealtime/no_render/iterations:1/repeats:5/manual_time"
 rows.append(("shoulder push rendered, real-time factor (all cores)",
@@ -88,7 +96,7 @@ for threads, where in ((1, ""), (2, ", all cores")):
     value = micros(f"BM_DeriveModel/k:5/threads:{threads}")
     rows.append((f"deriving k = 5, {threads} thread{'s' if threads > 1 else ''}{where}",
                  value / 1e3 if value is not None else None, "<=", 5.0, " ms", ""))
-print("\nissue 21, medians of this run:")
+print("\nissue 21, medians of this run (wall time; cpu time's ratio beside it):")
 print("| ratio | value | goal | met |")
 print("| --- | --- | --- | --- |")
 summary = {}
