@@ -373,11 +373,13 @@ TEST(SimulationTest, ARunThatDivergesEndsAtTheStepItDivergedAsAFall) {
 TEST(SimulationTest, ADivergenceAfterThePushIsReportedWhenItHappens) {
   Scenario s = MakeScenario("diverge_later", std::string("duration: 0.3\n") + kController +
                                                  "pushes:\n  - {body: chest, start: 0.1, "
-                                                 "end: 0.101, force: [1e6, 0, 0]}\n");
+                                                 "end: 0.101, force: [1e8, 0, 0]}\n");
   const RunResult r = RunScenario(s);
   EXPECT_TRUE(r.fell);
   EXPECT_EQ(r.fall_reason, "the simulation diverged");
-  // measured 0.134 s; between the push's end and the run's end
+  // measured 0.102 s; between the push's end and the run's end. (1e6 N, used before, tumbles
+  // for 35 ms first: Φ's round-off decides whether the pelvis touches the floor 1 ms before
+  // the divergence or not. 1e8 N diverges the step after the push, before anything touches)
   EXPECT_GT(r.fall_time, 0.101);
   EXPECT_LT(r.fall_time, 0.3);
   EXPECT_NEAR(r.simulated, r.fall_time, 1e-9);
