@@ -38,6 +38,38 @@ void BM_ControllerTick(benchmark::State& state, const std::string& solver) {
   state.counters["allocations"] =
       static_cast<double>(AllocationCount() - allocations) / state.iterations();
 }
+// the same states through mj_step1 (what mj_step computes first), and then, with share, the
+// tick reading its dynamics from that data as a loop sharing its kinematics would run it: the
+// tick's own cost is the difference of the two (tools/bench.sh; pausing the timer around
+// mj_step1 costs microseconds of its own on this guest)
+void BM_MjStep1Then(benchmark::State& state, bool tick) {
+  const RecordedPush& push = ShoulderPush();
+  BenchController bench = MakeBenchController("active_set");
+  MjDataPtr data = bench.robot.MakeData();
+  mjData* d = data.get();
+  const mjModel* m = bench.robot.model();
+  const int steps = static_cast<int>(push.qpos.size());
+  mju_copy(d->qpos, push.qpos[0].data(), m->nq);
+  bench.controller->Reset(d);
+  int i = 0;
+  for (auto _ : state) {
+    mju_copy(d->qpos, push.qpos[i].data(), m->nq);
+    mju_copy(d->qvel, push.qvel[i].data(), m->nv);
+    mj_step1(m, d);
+    if (tick) {
+      ControlStep step = bench.controller->Step(d, true);
+      benchmark::DoNotOptimize(step.tau.data());
+    }
+    i = (i + 1) % steps;
+  }
+  state.counters["failed_solves"] = bench.controller->failed_solves();
+}
+BENCHMARK_CAPTURE(BM_MjStep1Then, nothing, false)
+    ->Iterations(300 * Passes("active_set"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_MjStep1Then, shared_tick, true)
+    ->Iterations(300 * Passes("active_set"))
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ControllerTick, active_set, std::string("active_set"))
     ->Iterations(300 * Passes("active_set"))
     ->Unit(benchmark::kMicrosecond);

@@ -91,7 +91,7 @@ void BalanceController::Reset(const mjData* measured) {
   observer_.Reset(model_.ReducedCoordinates(m_, qpos), model_.U.transpose() * qvel);
 }
 
-ControlStep BalanceController::Step(const mjData* measured) {
+ControlStep BalanceController::Step(const mjData* measured, bool forwarded) {
   auto start = std::chrono::steady_clock::now();
   Eigen::Map<const Eigen::VectorXd> qpos(measured->qpos, m_->nq);
   Eigen::Map<const Eigen::VectorXd> qvel(measured->qvel, m_->nv);
@@ -109,12 +109,19 @@ ControlStep BalanceController::Step(const mjData* measured) {
   Eigen::VectorXd qacc_star =
       parameters_.kp * PoseDifference(m_, qpos, reference_) - parameters_.kd * qvel;
 
-  ConstrainedDynamics dyn =
-      ComputeConstrainedDynamics(m_, scratch_.get(), qpos, qvel, contact_bodies_,
-                                 DynamicsTerms::kEquationOfMotion);
-  UpdateContactSurfaces(m_, scratch_.get(), &surfaces_);
-  TorqueProblemTerms terms{&dyn, ContactPointJacobian(m_, scratch_.get(), surfaces_),
-                           step.u_star, qacc_star, w_c_, contact_points_};
+  // the kinematics and dynamics at (θ, θ̇): the measured data's own, or redone on scratch_
+  const mjData* at_state = measured;
+  ConstrainedDynamics dyn;
+  if (forwarded) {
+    dyn = EquationOfMotionFromData(m_, measured, contact_bodies_);
+  } else {
+    dyn = ComputeConstrainedDynamics(m_, scratch_.get(), qpos, qvel, contact_bodies_,
+                                     DynamicsTerms::kEquationOfMotion);
+    at_state = scratch_.get();
+  }
+  UpdateContactSurfaces(m_, at_state, &surfaces_);
+  TorqueProblemTerms terms{&dyn, ContactPointJacobian(m_, at_state, surfaces_), step.u_star,
+                           qacc_star, w_c_, contact_points_};
   auto qp_start = std::chrono::steady_clock::now();
   TorqueSolution solution = optimizer_.Solve(terms);
   step.qp_us = MicrosecondsSince(qp_start);

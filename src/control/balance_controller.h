@@ -50,8 +50,13 @@ class BalanceController {
 
   // starts the observer at the measured pose and joint velocities, q̂ = Ûᵀ(θ ⊖ θ₀), q̂̇ = Ûᵀθ̇
   void Reset(const mjData* measured);
-  // one control period from measured qpos, qvel; a failed qp keeps the last good torques
-  ControlStep Step(const mjData* measured);
+  // one control period from measured qpos, qvel; a failed qp keeps the last good torques.
+  // forwarded: measured's position and velocity stages are done at its state (mj_step1 before
+  // the control is set, or mj_forward), and the dynamics and the soles are read from it instead
+  // of recomputed on the controller's own data, without a second kinematics pass: the same
+  // torques to round-off (mj_fwdPosition renormalises the base quaternion in qpos after its
+  // kinematics, so these are an ulp from qpos's own at times)
+  ControlStep Step(const mjData* measured, bool forwarded = false);
 
   // the stepping ramp changes the contact weights; default W_c for each contact
   void set_contact_weights(const Eigen::VectorXd& w_c) { w_c_ = w_c; }

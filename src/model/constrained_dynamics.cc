@@ -121,22 +121,51 @@ Eigen::MatrixXd ContactJacobian(const mjModel* m, const mjData* d,
   return jac;
 }
 
-ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
-                                               const Eigen::VectorXd& qpos,
-                                               const Eigen::VectorXd& qvel,
-                                               const std::vector<int>& contact_bodies,
-                                               DynamicsTerms terms) {
-  const int nv = m->nv, nu = m->nu;
-  if (qpos.size() != m->nq || qvel.size() != nv) {
+namespace {
+
+void CheckState(const mjModel* m, const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel,
+                const std::vector<int>& contact_bodies) {
+  if (qpos.size() != m->nq || qvel.size() != m->nv) {
     throw Error("dynamics: qpos has " + std::to_string(qpos.size()) + " numbers (nq " +
                 std::to_string(m->nq) + "), qvel " + std::to_string(qvel.size()) + " (nv " +
-                std::to_string(nv) + ")");
+                std::to_string(m->nv) + ")");
   }
   if (!qpos.allFinite() || !qvel.allFinite()) throw Error("dynamics: qpos or qvel is not finite");
   for (int body : contact_bodies) {
     if (body <= 0 || body >= m->nbody) throw Error("dynamics: no body with id " +
                                                    std::to_string(body));
   }
+}
+
+// eqs. (4)-(6) from d, whose stages are done at (qpos, qvel): M, h, Sᵀ, J_C, J̇_C θ̇ (the rates
+// and h only when all)
+void ReadEquationOfMotion(const mjModel* m, const mjData* d, const Eigen::VectorXd& qpos,
+                          const Eigen::VectorXd& qvel, const std::vector<int>& contact_bodies,
+                          bool all, ConstrainedDynamics* out) {
+  ConstrainedDynamics& dyn = *out;
+  const int nv = m->nv, nu = m->nu;
+  // eq. (4): M θ̈ + h = Sᵀ τ + J_Cᵀ f_C (Φ alone does not need M dense)
+  if (all) DenseInertia(m, d, &dyn.M);
+  if (all) {
+    dyn.h = Eigen::Map<const Eigen::VectorXd>(d->qfrc_bias, nv) -
+            Eigen::Map<const Eigen::VectorXd>(d->qfrc_passive, nv);
+  }
+  // eq. (5): generalized force = actuator_momentᵀ · actuator force
+  dyn.St = Eigen::Map<const RowMatrix>(d->actuator_moment, nu, nv).transpose();
+  dyn.Jc = ContactJacobian(m, d, contact_bodies);
+  if (all) dyn.Jcdot_qvel = ContactJacobianRate(m, d, contact_bodies);
+  if (m->neq > 0) AppendEqualityRows(m, qpos, qvel, all, &dyn);
+}
+
+}  // namespace
+
+ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
+                                               const Eigen::VectorXd& qpos,
+                                               const Eigen::VectorXd& qvel,
+                                               const std::vector<int>& contact_bodies,
+                                               DynamicsTerms terms) {
+  CheckState(m, qpos, qvel, contact_bodies);
+  const int nv = m->nv;
   ConstrainedDynamics dyn;
   const bool all = terms != DynamicsTerms::kPhiOnly;
 
@@ -159,18 +188,7 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
     mj_fwdPosition(m, d);
     if (all) mj_fwdVelocity(m, d);
   }
-
-  // eq. (4): M θ̈ + h = Sᵀ τ + J_Cᵀ f_C (Φ alone does not need M dense)
-  if (all) DenseInertia(m, d, &dyn.M);
-  if (all) {
-    dyn.h = Eigen::Map<const Eigen::VectorXd>(d->qfrc_bias, nv) -
-            Eigen::Map<const Eigen::VectorXd>(d->qfrc_passive, nv);
-  }
-  // eq. (5): generalized force = actuator_momentᵀ · actuator force
-  dyn.St = Eigen::Map<const RowMatrix>(d->actuator_moment, nu, nv).transpose();
-  dyn.Jc = ContactJacobian(m, d, contact_bodies);
-  if (all) dyn.Jcdot_qvel = ContactJacobianRate(m, d, contact_bodies);
-  if (m->neq > 0) AppendEqualityRows(m, qpos, qvel, all, &dyn);
+  ReadEquationOfMotion(m, d, qpos, qvel, contact_bodies, all, &dyn);
   if (terms == DynamicsTerms::kEquationOfMotion) return dyn;
 
   // eq. (7) from mujoco's sparse factor of M (InverseInertiaLower); J_C M⁻¹ J_Cᵀ is factored,
@@ -201,6 +219,16 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
     if (dyn.Jc.rows() == 0) dyn.phi = Eigen::VectorXd::Zero(nv);
     dyn.phi -= dyn.Phi * dyn.h;
   }
+  return dyn;
+}
+
+ConstrainedDynamics EquationOfMotionFromData(const mjModel* m, const mjData* d,
+                                             const std::vector<int>& contact_bodies) {
+  const Eigen::VectorXd qpos = Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq);
+  const Eigen::VectorXd qvel = Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv);
+  CheckState(m, qpos, qvel, contact_bodies);
+  ConstrainedDynamics dyn;
+  ReadEquationOfMotion(m, d, qpos, qvel, contact_bodies, true, &dyn);
   return dyn;
 }
 

@@ -40,6 +40,12 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
                                                const std::vector<int>& contact_bodies,
                                                DynamicsTerms terms = DynamicsTerms::kAll);
 
+// the equation-of-motion terms (kEquationOfMotion) read from d at its own state, whose position
+// and velocity stages are done there (mj_forward, or mj_step1 before the control is set): the
+// same numbers ComputeConstrainedDynamics gives at d's qpos and qvel, without redoing the stages
+ConstrainedDynamics EquationOfMotionFromData(const mjModel* m, const mjData* d,
+                                             const std::vector<int>& contact_bodies);
+
 // the 6 rows per body of J_C at the kinematics already in d (mj_kinematics, mj_comPos done)
 Eigen::MatrixXd ContactJacobian(const mjModel* m, const mjData* d,
                                 const std::vector<int>& contact_bodies);

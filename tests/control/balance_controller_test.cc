@@ -1,5 +1,6 @@
 #include "control/balance_controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -161,6 +162,50 @@ TEST_F(BalanceControllerTest, AtRestTheExpectedContactForcesCarryTheWeight) {
   for (int c = 0; c < 8; ++c) EXPECT_GE(free.corner_forces[3 * c + 2], -1e-9);
   EXPECT_NEAR(free.expected_cop(0, 1), 0.09, 0.05);
   EXPECT_NEAR(free.expected_cop(1, 1), -0.09, 0.05);
+}
+
+// the dynamics read from a measured mjData whose stages are done at its state (mj_step1 before the
+// control is set, as a loop sharing its kinematics would call it) give the torques of the
+// dynamics redone on the controller's own data, step after step of a simulation: to the bit
+// where mj_step1 leaves qpos as it was, else to round-off (mj_fwdPosition renormalises the base
+// quaternion in qpos after its kinematics, so redoing them from that qpos moves them by an ulp:
+// 1e-9 of the largest torque allowed, 1.5e-12 measured)
+TEST_F(BalanceControllerTest, ForwardedMeasurementsGiveTheSameTorques) {
+  const mjModel* m = robot_->model();
+  BalanceController redone = MakeController(std::make_unique<ActiveSetQpSolver>());
+  BalanceController shared = MakeController(std::make_unique<ActiveSetQpSolver>());
+  Eigen::VectorXd q(5), qdot(5);
+  q << 0.02, -0.01, 0.005, 0.0, 0.003;
+  qdot << 0.05, 0.02, 0.0, -0.01, 0.0;
+  SetState(q, qdot);
+  MjDataPtr copy = robot_->MakeData();
+  redone.Reset(data_.get());
+  shared.Reset(data_.get());
+  int same = 0;
+  double worst = 0;
+  for (int i = 0; i < 50; ++i) {
+    std::vector<double> before(data_->qpos, data_->qpos + m->nq);
+    mj_step1(m, data_.get());
+    const bool unchanged = std::equal(before.begin(), before.end(), data_->qpos);
+    // the same state in a second mjData, with only qpos and qvel set
+    mju_copy(copy->qpos, data_->qpos, m->nq);
+    mju_copy(copy->qvel, data_->qvel, m->nv);
+    const ControlStep a = redone.Step(copy.get());
+    const ControlStep b = shared.Step(data_.get(), true);
+    ASSERT_EQ(a.status, QpStatus::kSolved);
+    ASSERT_EQ(b.status, QpStatus::kSolved);
+    const double difference = (a.tau - b.tau).cwiseAbs().maxCoeff();
+    worst = std::max(worst, difference / a.tau.cwiseAbs().maxCoeff());
+    if (unchanged && i == 0) {
+      EXPECT_EQ(difference, 0.0);
+      EXPECT_TRUE(a.corner_forces == b.corner_forces);
+    }
+    same += difference == 0;
+    mju_copy(data_->ctrl, b.tau.data(), m->nu);
+    mj_step2(m, data_.get());
+  }
+  EXPECT_LE(worst, 1e-9);
+  EXPECT_GT(same, 0);
 }
 
 TEST_F(BalanceControllerTest, APerturbedStateGivesTheLqrInputOfTheMeasuredState) {
