@@ -7,6 +7,7 @@
 #include "model/error.h"
 #include "model/floor.h"
 #include "model/floor_contact.h"
+#include "model/kinematics.h"
 #include "scenario/poses.h"
 
 namespace hbal {
@@ -25,13 +26,10 @@ LoadedRobot LoadScenarioRobot(const Scenario& scenario) {
 
 namespace {
 
-// the whole robot's com at a pose
-Eigen::Vector3d NominalCom(const Robot& robot, const Eigen::VectorXd& qpos) {
-  MjDataPtr data = robot.MakeData();
-  mju_copy(data->qpos, qpos.data(), robot.model()->nq);
-  mj_kinematics(robot.model(), data.get());
-  mj_comPos(robot.model(), data.get());
-  return Eigen::Map<const Eigen::Vector3d>(data->subtree_com);
+// the whole robot's com at a pose (on the robot's scratch data)
+Eigen::Vector3d NominalCom(Robot& robot, const Eigen::VectorXd& qpos) {
+  SetKinematics(robot.model(), robot.data(), qpos);
+  return Eigen::Map<const Eigen::Vector3d>(robot.data()->subtree_com);
 }
 
 // a controller per spec, each on the model derived at its nominal pose (which may name an
@@ -91,9 +89,8 @@ void ResolveInitialPose(const Scenario& scenario, RunSetup* setup) {
     FailAt(scenario, std::max(1, scenario.initial_pose.line),
            std::string("initial_pose: ") + e.what());
   }
-  MjDataPtr scratch = setup->robot.MakeData();
   try {
-    CheckContactsOnFloor(setup->robot.model(), scratch.get(), setup->initial_qpos,
+    CheckContactsOnFloor(setup->robot.model(), setup->robot.data(), setup->initial_qpos,
                          setup->contact_sets[0]);
   } catch (const Error& e) {
     FailAt(scenario, scenario.controllers[0].line,

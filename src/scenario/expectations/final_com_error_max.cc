@@ -11,13 +11,10 @@ class FinalComErrorRecorder : public Recorder {
  public:
   void End(const RunEnd& end, RunResult* result) override {
     if (!end.final_state) return;
-    MjDataPtr nominal = end.setup.robot.MakeData();
-    mju_copy(nominal->qpos, result->models.back().qpos0.data(), end.m->nq);
-    mj_kinematics(end.m, nominal.get());
-    mj_comPos(end.m, nominal.get());
-    result->final_com_error = (Eigen::Map<const Eigen::Vector3d>(end.d->subtree_com) -
-                               Eigen::Map<const Eigen::Vector3d>(nominal->subtree_com))
-                                  .norm();
+    // the setup's com at the last controller's nominal pose
+    result->final_com_error =
+        (Eigen::Map<const Eigen::Vector3d>(end.d->subtree_com) - end.setup.nominal_coms.back())
+            .norm();
   }
 };
 
