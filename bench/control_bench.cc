@@ -16,22 +16,12 @@ int Passes(const std::string& solver) { return solver == "ipopt" ? 1 : 10; }
 // BalanceController::Step (observer, lqr, constrained dynamics, the qp) on the recorded states
 // in order, warm-starting from the previous tick
 void BM_ControllerTick(benchmark::State& state, const std::string& solver) {
-  const RecordedPush& push = ShoulderPush();
   BenchController bench = MakeBenchController(solver);
-  MjDataPtr data = bench.robot.MakeData();
-  mjData* d = data.get();
-  const mjModel* m = bench.robot.model();
-  const int steps = static_cast<int>(push.qpos.size());
-  mju_copy(d->qpos, push.qpos[0].data(), m->nq);
-  bench.controller->Reset(d);
-  int i = 0;
+  PushReplay replay(bench);
   const long allocations = AllocationCount();
   for (auto _ : state) {
-    mju_copy(d->qpos, push.qpos[i].data(), m->nq);
-    mju_copy(d->qvel, push.qvel[i].data(), m->nv);
-    ControlStep step = bench.controller->Step(d);
+    ControlStep step = bench.controller->Step(replay.Next());
     benchmark::DoNotOptimize(step.tau.data());
-    i = (i + 1) % steps;
   }
   state.counters["failed_solves"] = bench.controller->failed_solves();
   // heap allocations per tick (malloc, calloc, realloc; the timing loop's own are none)
@@ -43,24 +33,16 @@ void BM_ControllerTick(benchmark::State& state, const std::string& solver) {
 // tick's own cost is the difference of the two (tools/bench.sh; pausing the timer around
 // mj_step1 costs microseconds of its own on this guest)
 void BM_MjStep1Then(benchmark::State& state, bool tick) {
-  const RecordedPush& push = ShoulderPush();
   BenchController bench = MakeBenchController("active_set");
-  MjDataPtr data = bench.robot.MakeData();
-  mjData* d = data.get();
+  PushReplay replay(bench);
   const mjModel* m = bench.robot.model();
-  const int steps = static_cast<int>(push.qpos.size());
-  mju_copy(d->qpos, push.qpos[0].data(), m->nq);
-  bench.controller->Reset(d);
-  int i = 0;
   for (auto _ : state) {
-    mju_copy(d->qpos, push.qpos[i].data(), m->nq);
-    mju_copy(d->qvel, push.qvel[i].data(), m->nv);
+    mjData* d = replay.Next();
     mj_step1(m, d);
     if (tick) {
       ControlStep step = bench.controller->Step(d, true);
       benchmark::DoNotOptimize(step.tau.data());
     }
-    i = (i + 1) % steps;
   }
   state.counters["failed_solves"] = bench.controller->failed_solves();
 }

@@ -30,21 +30,11 @@ BenchController MakeController(const std::string& controller) {
 // BalanceController::Step on the recorded states in order: the observer, u* (−Kx̂ or the mpc's
 // solve, warm-started from the tick before), the constrained dynamics and the torque qp
 void BM_Tick(benchmark::State& state, const std::string& controller) {
-  const RecordedPush& push = ShoulderPush();
   BenchController bench = MakeController(controller);
-  MjDataPtr data = bench.robot.MakeData();
-  mjData* d = data.get();
-  const mjModel* m = bench.robot.model();
-  const int steps = static_cast<int>(push.qpos.size());
-  mju_copy(d->qpos, push.qpos[0].data(), m->nq);
-  bench.controller->Reset(d);
-  int i = 0;
+  PushReplay replay(bench);
   for (auto _ : state) {
-    mju_copy(d->qpos, push.qpos[i].data(), m->nq);
-    mju_copy(d->qvel, push.qvel[i].data(), m->nv);
-    ControlStep step = bench.controller->Step(d);
+    ControlStep step = bench.controller->Step(replay.Next());
     benchmark::DoNotOptimize(step.tau.data());
-    i = (i + 1) % steps;
   }
   state.counters["failed_solves"] = bench.controller->failed_solves();
   state.counters["mpc_fallbacks"] = bench.controller->mpc_fallbacks();

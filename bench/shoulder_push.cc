@@ -48,4 +48,17 @@ BenchController MakeBenchController(const std::string& solver) {
   return out;
 }
 
+PushReplay::PushReplay(BenchController& bench)
+    : push_(ShoulderPush()), m_(bench.robot.model()), data_(bench.robot.MakeData()) {
+  mju_copy(data_->qpos, push_.qpos[0].data(), m_->nq);
+  bench.controller->Reset(data_.get());
+}
+
+mjData* PushReplay::Next() {
+  mju_copy(data_->qpos, push_.qpos[step_].data(), m_->nq);
+  mju_copy(data_->qvel, push_.qvel[step_].data(), m_->nv);
+  step_ = (step_ + 1) % static_cast<int>(push_.qpos.size());
+  return data_.get();
+}
+
 }  // namespace hbal

@@ -37,6 +37,21 @@ struct BenchController {
 };
 BenchController MakeBenchController(const std::string& solver);
 
+// the recorded states fed to a bench controller in order, on an mjData of their own: the
+// controller's observer reset at the first, then each Next() the following one, wrapping round
+class PushReplay {
+ public:
+  explicit PushReplay(BenchController& bench);
+  // qpos and qvel of the next recorded step (forward stages not done)
+  mjData* Next();
+
+ private:
+  const RecordedPush& push_;
+  const mjModel* m_;
+  MjDataPtr data_;
+  int step_ = 0;
+};
+
 std::unique_ptr<QpSolver> MakeBenchSolver(const std::string& name);
 
 }  // namespace hbal
