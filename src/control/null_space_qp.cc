@@ -26,6 +26,7 @@ bool NullSpaceQp::Eliminate(const QuadraticProgram& qp, double tolerance) {
   const int n = qp.variables();
   const int m = static_cast<int>(qp.A_eq.rows());
   const MatrixXd& A = qp.A_eq;
+  if (m == 0) return EliminateNothing(n);
   constrained_.assign(n, 0);
   for (int v = 0; v < n; ++v) {
     constrained_[v] = std::isfinite(qp.lower[v]) || std::isfinite(qp.upper[v]) ||
@@ -128,6 +129,29 @@ bool NullSpaceQp::Eliminate(const QuadraticProgram& qp, double tolerance) {
   return (A * x_full_ - qp.b_eq).cwiseAbs().maxCoeff() <= tolerance;
 }
 
+bool NullSpaceQp::EliminateNothing(int n) {
+  free_ = n;
+  basic_ = singletons_ = 0;
+  size_[0] = n;
+  size_[1] = size_[2] = 0;
+  offset_[0] = 0;
+  offset_[1] = offset_[2] = n;
+  order_.resize(n);
+  position_.resize(n);
+  group_.assign(n, 0);
+  block_index_[0].resize(n);
+  for (int k = 0; k < n; ++k) order_[k] = position_[k] = block_index_[0][k] = k;
+  block_index_[1].clear();
+  block_index_[2].clear();
+  z_of_[1].resize(0, n);
+  t_free_.resize(0, n);
+  t_basic_.resize(0, 0);
+  t_.resize(0);
+  have_singleton_rows_ = false;
+  xp_.setZero(n);
+  return true;
+}
+
 const RowMatrix& NullSpaceQp::SingletonRows() {
   if (!have_singleton_rows_) {
     z_of_[2] = t_free_;
@@ -171,6 +195,13 @@ void NullSpaceQp::AddCongruence(int x) {
 
 void NullSpaceQp::Reduce(const QuadraticProgram& qp) {
   const int n = qp.variables();
+  if (free_ == n) {
+    // no equalities: Z = I, x_p = 0, so G = (H + Hᵀ)/2 and a = g, entry for entry as below
+    reduced_hessian_.noalias() = 0.5 * (qp.H + qp.H.transpose());
+    reduced_gradient_ = qp.g;
+    AddInequalities(qp);
+    return;
+  }
   // which blocks of H are nonzero (and which diagonal blocks are diagonal), then those blocks
   // of (H + Hᵀ)/2; a column with nothing off its diagonal needs no entry by entry look
   for (auto& row : nonzero_) std::fill(row, row + 3, false);
@@ -267,8 +298,12 @@ void NullSpaceQp::AddInequalities(const QuadraticProgram& qp) {
   ids_.resize(rows);
   row_of_id_.assign(m_in + 2 * n, -1);
 
-  // A_in Z ≥ b_in − A_in x_p, over the nonzeros of A_in
-  if (m_in > 0) {
+  // A_in Z ≥ b_in − A_in x_p, over the nonzeros of A_in (A_in itself when Z = I: + 0 makes a
+  // −0 the +0 the sum gives)
+  if (m_in > 0 && free_ == n) {
+    inequality_rows_.topRows(m_in) = qp.A_in.array() + 0.0;
+    bounds_.head(m_in) = qp.b_in;
+  } else if (m_in > 0) {
     auto top = inequality_rows_.topRows(m_in);
     top.setZero();
     bounds_.head(m_in) = qp.b_in;
@@ -286,6 +321,8 @@ void NullSpaceQp::AddInequalities(const QuadraticProgram& qp) {
         }
       }
     }
+  }
+  if (m_in > 0) {
     row_weights_.head(m_in) = qp.A_in.rowwise().norm();
     for (int j = 0; j < m_in; ++j) {
       row_weights_[j] = row_weights_[j] > 0 ? 1 / row_weights_[j] : 1;
@@ -323,11 +360,17 @@ bool NullSpaceQp::MinimiseUntouched() {
   touched_.clear();
   for (int j = 0; j < free_; ++j)
     (inequality_rows_.col(j).isZero(0) ? untouched_ : touched_).push_back(j);
-  touched_rows_ = inequality_rows_(Eigen::all, touched_);
   reduced_hessian_.triangularView<Eigen::StrictlyUpper>() = reduced_hessian_.transpose();
+  if (untouched_.empty()) {
+    // every coordinate touched: C_T = C, S = G (the buffers trade places, nothing is copied)
+    touched_rows_.swap(inequality_rows_);
+    schur_.swap(reduced_hessian_);
+    schur_gradient_.swap(reduced_gradient_);
+    return true;
+  }
+  touched_rows_ = inequality_rows_(Eigen::all, touched_);
   schur_ = reduced_hessian_(touched_, touched_);
   schur_gradient_ = reduced_gradient_(touched_);
-  if (untouched_.empty()) return true;
   // K = L_U⁻¹G_UT, S = G_TT − KᵀK, a_S = a_T − Kᵀ L_U⁻¹a_U
   l_untouched_ = reduced_hessian_(untouched_, untouched_);
   if (!Cholesky(&l_untouched_)) return false;

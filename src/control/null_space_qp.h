@@ -46,6 +46,8 @@ class NullSpaceQp {
   }
 
  private:
+  // Eliminate without equalities: x = z
+  bool EliminateNothing(int n);
   // G += Z_xᵀ H_xx Z_x for group x ≥ 1, through H_xx = WᵀW
   void AddCongruence(int x);
   // Z_E = T_F + T_B Z_B, made only when something needs it

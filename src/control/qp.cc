@@ -40,6 +40,17 @@ const char* QpStatusName(QpStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// every entry finite: x·0 is 0 for a finite x and NaN for an infinite or NaN one, and a sum
+// keeps a NaN (one vectorised pass, where allFinite compares entry by entry)
+template <typename Matrix>
+bool AllFinite(const Matrix& x) {
+  return (x.array() * 0.0).sum() == 0.0;
+}
+
+}  // namespace
+
 void ValidateQuadraticProgram(const QuadraticProgram& qp) {
   const Eigen::Index n = qp.g.size();
   auto size_error = [](const std::string& what) {
@@ -52,8 +63,8 @@ void ValidateQuadraticProgram(const QuadraticProgram& qp) {
   if (qp.b_in.size() != qp.A_in.rows()) size_error("b_in");
   if (qp.lower.size() != n) size_error("lower");
   if (qp.upper.size() != n) size_error("upper");
-  if (!qp.H.allFinite() || !qp.g.allFinite() || !qp.A_eq.allFinite() || !qp.b_eq.allFinite() ||
-      !qp.A_in.allFinite() || !qp.b_in.allFinite()) {
+  if (!AllFinite(qp.H) || !AllFinite(qp.g) || !AllFinite(qp.A_eq) || !AllFinite(qp.b_eq) ||
+      !AllFinite(qp.A_in) || !AllFinite(qp.b_in)) {
     throw Error("qp: H, g, A or b holds NaN or infinity");
   }
   if (qp.lower.hasNaN() || qp.upper.hasNaN()) throw Error("qp: a bound is NaN");
