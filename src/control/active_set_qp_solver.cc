@@ -22,6 +22,7 @@ struct ActiveSetQpSolver::Workspace {
   NullSpaceQp problem;        // the qp on the null space of its equalities
   DualMethod dual;            // on the inequalities of that qp
   std::vector<int> warm_ids;  // active_set() of the solve before
+  std::vector<int> warm_rows;  // their rows in this qp's C
 };
 
 ActiveSetQpSolver::ActiveSetQpSolver(ActiveSetQpOptions options)
@@ -61,20 +62,29 @@ QpSolution ActiveSetQpSolver::Solve(const QuadraticProgram& qp) {
 
   // the reduced hessian must be positive definite, with no pivot lost to rounding
   if (!problem.Condense()) return solution;
-  dual.Start(problem.hessian_factor(), problem.gradient(), &problem.rows(), &problem.bounds());
+  // a warm start whose rows are still the active set ends here, with no dual step
+  std::vector<int>& warm_rows = work_->warm_rows;
+  warm_rows.clear();
   if (warm) {
     for (int id : warm_ids) {
-      if (problem.row_of_id(id) >= 0) dual.Force(problem.row_of_id(id));
+      if (problem.row_of_id(id) >= 0) warm_rows.push_back(problem.row_of_id(id));
     }
-    dual.Settle(problem.gradient());
   }
-  const DualMethod::Result result = dual.Run(problem.row_weights(), 0.5 * tolerance,
-                                             options_.max_iterations, &solution.iterations);
-  if (result == DualMethod::Result::kInfeasible) {
-    solution.status = QpStatus::kInfeasible;
-    return solution;
+  if (!warm || !dual.SolveOnRows(problem.hessian_factor(), problem.gradient(), &problem.rows(),
+                                 &problem.bounds(), warm_rows, 0.5 * tolerance)) {
+    dual.Start(problem.hessian_factor(), problem.gradient(), &problem.rows(), &problem.bounds());
+    if (warm) {
+      for (int row : warm_rows) dual.Force(row);
+      dual.Settle(problem.gradient());
+    }
+    const DualMethod::Result result = dual.Run(problem.row_weights(), 0.5 * tolerance,
+                                               options_.max_iterations, &solution.iterations);
+    if (result == DualMethod::Result::kInfeasible) {
+      solution.status = QpStatus::kInfeasible;
+      return solution;
+    }
+    if (result != DualMethod::Result::kOptimal) return solution;
   }
-  if (result != DualMethod::Result::kOptimal) return solution;
 
   problem.Expand(dual.z(), &solution.x);
   solution.objective = qp.Objective(solution.x);

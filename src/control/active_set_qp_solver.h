@@ -38,7 +38,12 @@
 // infinite bound now, or depends on those before it is skipped); then the minimiser on them is
 // computed and the row of most negative multiplier dropped until none is negative. that is a
 // valid start of the dual method (a minimiser on its active rows with multipliers ≥ 0), which
-// goes on as from cold and ends at the same unique minimiser.
+// goes on as from cold and ends at the same unique minimiser. first, though, the minimiser with
+// all those rows held as equalities is computed by itself (a cholesky of their gram in the
+// metric of G⁻¹, as small as the rows are few): when its multipliers are ≥ 0 and no other row
+// is short by more than half the tolerance, it satisfies the optimality conditions and is the
+// solution, with no dual step (what a controller's next qp usually finds: the same contacts
+// loaded, the same pyramid faces active).
 //
 // QpSolution::iterations counts the dual method's steps, each of which adds or drops one row;
 // the warm start's forced rows and drops are not counted (they cost about one step each, less

@@ -31,14 +31,10 @@ void DualMethod::Start(const MatrixXd& L, const VectorXd& a, const RowMatrix* C,
   d_ = d;
   n_ = static_cast<int>(a.size());
   q_ = 0;
-  // J = L⁻ᵀ, upper triangular: column j solves Lᵀx = e_j
-  J_.setZero(n_, n_);
-  for (int j = 0; j < n_; ++j) {
-    J_(j, j) = 1 / L(j, j);
-    for (int i = j - 1; i >= 0; --i) {
-      J_(i, j) = -L.col(i).segment(i + 1, j - i).dot(J_.col(j).segment(i + 1, j - i)) / L(i, i);
-    }
-  }
+  // J = L⁻ᵀ, upper triangular: (L⁻¹)ᵀ, L⁻¹ by one blocked triangular solve
+  J_.setIdentity(n_, n_);
+  L.triangularView<Eigen::Lower>().solveInPlace(J_);
+  J_.transposeInPlace();
   R_.resize(n_, n_);
   u_.resize(n_);
   r_.resize(n_);
@@ -48,6 +44,63 @@ void DualMethod::Start(const MatrixXd& L, const VectorXd& a, const RowMatrix* C,
   is_active_.assign(C->rows(), 0);
   w_.noalias() = J_.transpose() * a;
   z_.noalias() = -J_ * w_;  // the unconstrained minimiser −G⁻¹a
+}
+
+bool DualMethod::SolveOnRows(const MatrixXd& L, const VectorXd& a, const RowMatrix* C,
+                             const VectorXd* d, const std::vector<int>& rows, double tolerance) {
+  const int n = static_cast<int>(a.size()), q = static_cast<int>(rows.size());
+  if (q > n) return false;
+  const auto l = L.triangularView<Eigen::Lower>();
+  // G z + a = C_Aᵀu and C_A z = d_A: with Y = L⁻¹C_Aᵀ and b = L⁻¹a, YᵀY u = d_A + Yᵀb and
+  // z = L⁻ᵀ(Y u − b)
+  y_.resize(n, q);
+  for (int k = 0; k < q; ++k) y_.col(k) = C->row(rows[k]).transpose();
+  l.solveInPlace(y_);
+  w_ = a;
+  l.solveInPlace(w_);
+  gram_.noalias() = y_.transpose() * y_;
+  r_.resize(q);
+  for (int k = 0; k < q; ++k) r_[k] = (*d)[rows[k]];
+  r_.noalias() += y_.transpose() * w_;
+  // independent rows: each keeps more than kDependent of its norm outside the rows before it
+  // (a cholesky pivot of YᵀY is that distance), as Force asks
+  for (int j = 0; j < q; ++j) {
+    const double whole = gram_(j, j);
+    for (int k = 0; k < j; ++k) gram_(j, j) -= gram_(j, k) * gram_(j, k);
+    if (!(gram_(j, j) > kDependent * kDependent * whole)) return false;
+    gram_(j, j) = std::sqrt(gram_(j, j));
+    for (int i = j + 1; i < q; ++i) {
+      for (int k = 0; k < j; ++k) gram_(i, j) -= gram_(i, k) * gram_(j, k);
+      gram_(i, j) /= gram_(j, j);
+    }
+  }
+  const auto g = gram_.topLeftCorner(q, q).triangularView<Eigen::Lower>();
+  g.solveInPlace(r_);
+  g.transpose().solveInPlace(r_);  // u
+  for (int k = 0; k < q; ++k) {
+    if (!(r_[k] >= 0)) return false;
+  }
+  step_ = -w_;
+  step_.noalias() += y_ * r_;
+  l.transpose().solveInPlace(step_);  // z
+  s_.noalias() = *C * step_;
+  s_ -= *d;
+  is_active_.assign(C->rows(), 0);
+  for (int k : rows) is_active_[k] = 1;
+  for (int j = 0; j < C->rows(); ++j) {
+    if (!is_active_[j] && !(s_[j] >= -tolerance)) return false;
+  }
+  // the method's state, as a run ending on these rows leaves it (but J and R, not made)
+  C_ = C;
+  d_ = d;
+  n_ = n;
+  q_ = q;
+  z_ = step_;
+  u_.resize(n);
+  u_.head(q) = r_;
+  active_.assign(n, -1);
+  std::copy(rows.begin(), rows.end(), active_.begin());
+  return true;
 }
 
 void DualMethod::Add(int p, double multiplier) {

@@ -22,6 +22,12 @@ class DualMethod {
   // G = L Lᵀ; C and d must outlive the solve
   void Start(const Eigen::MatrixXd& L, const Eigen::VectorXd& a, const RowMatrix* C,
              const Eigen::VectorXd* d);
+  // the minimiser with the given rows held as equalities, taken as the qp's when it is: its
+  // multipliers ≥ 0 and no other row short by more than tolerance. a warm start whose active set
+  // has not changed needs no factorisation of J then; false when the rows depend on each other
+  // (as Force would find) or the minimiser fails either test: call Start then
+  bool SolveOnRows(const Eigen::MatrixXd& L, const Eigen::VectorXd& a, const RowMatrix* C,
+                   const Eigen::VectorXd* d, const std::vector<int>& rows, double tolerance);
   // puts row j in the active set without a step; false when it depends on the active rows
   bool Force(int j);
   // z and the multipliers of the minimiser on the active set, after dropping the row of most
@@ -44,6 +50,7 @@ class DualMethod {
   const Eigen::VectorXd* d_ = nullptr;
   int n_ = 0, q_ = 0;
   Eigen::MatrixXd J_, R_;
+  Eigen::MatrixXd y_, gram_;  // SolveOnRows: L⁻¹C_Aᵀ and its gram
   Eigen::VectorXd z_, u_, w_, r_, step_, s_;
   std::vector<int> active_;
   std::vector<char> is_active_;

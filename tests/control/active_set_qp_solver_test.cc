@@ -412,6 +412,42 @@ TEST(ActiveSetQpSolverTest, RandomProblemsAgreeWithIpopt) {
   EXPECT_LT(with_active_rows, 200);
 }
 
+// no equalities (the condensed torque qp's case: Z = I), with and without coordinates that no
+// inequality or bound touches (the joint couplings' λ), again against ipopt; the solves
+// alternate between the two shapes so that the buffers the no-equality path trades
+// (C, G) are reused either way
+TEST(ActiveSetQpSolverTest, NoEqualitiesAgreeWithIpopt) {
+  ActiveSetQpSolver solver;
+  IpoptQpSolver ipopt(TightIpopt());
+  int with_active_rows = 0;
+  for (unsigned seed = 0; seed < 30; ++seed) {
+    for (const int untouched : {0, 4}) {
+      std::mt19937 rng(77 * seed + untouched);
+      const int touched = 16 - untouched;
+      QuadraticProgram qp = RandomFeasibleProblem(touched, 0, 12, Curvature::kDefinite, rng);
+      if (untouched > 0) {
+        // free coordinates appended, coupled to the others through H (still definite)
+        const MatrixXd L = RandomMatrix(16, 16, rng);
+        MatrixXd H = L * L.transpose() / 16 + 0.05 * MatrixXd::Identity(16, 16);
+        H.topLeftCorner(touched, touched) += qp.H;
+        QuadraticProgram wide = EmptyProblem(H, VectorXd::Zero(16));
+        wide.g << qp.g, 5 * RandomMatrix(untouched, 1, rng);
+        wide.A_in = MatrixXd::Zero(qp.A_in.rows(), 16);
+        wide.A_in.leftCols(touched) = qp.A_in;
+        wide.b_in = qp.b_in;
+        wide.lower.head(touched) = qp.lower;
+        wide.upper.head(touched) = qp.upper;
+        qp = wide;
+      }
+      SCOPED_TRACE(::testing::Message() << "seed " << seed << " untouched " << untouched);
+      ExpectAgreesWithIpopt(qp, &solver, &ipopt);
+      if (solver.inequality_multipliers().maxCoeff() > 0) ++with_active_rows;
+    }
+  }
+  // most minimisers lie on some row, else this compares linear solves only (measured: 60 of 60)
+  EXPECT_GE(with_active_rows, 40);
+}
+
 TEST(ActiveSetQpSolverTest, TorqueShapedProblemsAgreeWithIpopt) {
   ActiveSetQpSolver solver;
   IpoptQpSolver ipopt(TightIpopt());
@@ -533,6 +569,41 @@ TEST(ActiveSetQpSolverTest, WarmStartMatchesColdWithFewerIterations) {
 
 // a warm start from an unrelated active set (the previous problem was another one of the same
 // sizes) still ends at the cold answer
+// a warm start whose rows are still the active set is solved on them alone, with no dual step
+// (DualMethod::SolveOnRows); when they are not (a multiplier would be negative, or another row
+// is violated) the dual method runs as before. both must give the cold minimiser and satisfy
+// the optimality conditions: a sequence of qps whose linear term turns slowly has long
+// stretches of one active set and changes in between
+TEST(ActiveSetQpSolverTest, WarmStartsOnKeptAndChangedActiveSetsMatchCold) {
+  std::mt19937 rng(91);
+  const QuadraticProgram base = RandomFeasibleProblem(20, 0, 16, Curvature::kDefinite, rng);
+  const VectorXd dg = 4 * RandomMatrix(base.variables(), 1, rng);
+  ActiveSetQpSolver warm;
+  ActiveSetQpOptions cold_options;
+  cold_options.warm_start = false;
+  ActiveSetQpSolver cold(cold_options);
+  int kept = 0, changed = 0;
+  std::vector<int> previous;
+  for (int step = 0; step < 80; ++step) {
+    QuadraticProgram qp = base;
+    qp.g += std::sin(0.08 * step) * dg;
+    const QpSolution a = warm.Solve(qp);
+    ASSERT_EQ(a.status, QpStatus::kSolved) << "step " << step;
+    ExpectKkt(qp, a, warm);
+    const QpSolution b = cold.Solve(qp);
+    ASSERT_EQ(b.status, QpStatus::kSolved) << "step " << step;
+    // one minimiser; 1e-9: the two paths differ by rounding in a well-conditioned problem
+    EXPECT_LT(RelativeError(a.x, b.x), 1e-9) << "step " << step;
+    std::vector<int> now = warm.active_set();
+    std::sort(now.begin(), now.end());
+    if (step > 0) (now == previous ? kept : changed) += 1;
+    previous = now;
+  }
+  // both cases, many times (measured: 64 kept, 15 changed)
+  EXPECT_GE(kept, 30);
+  EXPECT_GE(changed, 5);
+}
+
 TEST(ActiveSetQpSolverTest, WarmStartAfterAJumpMatchesCold) {
   ActiveSetQpSolver warm;
   ActiveSetQpOptions cold_options;
@@ -587,6 +658,22 @@ TEST(ActiveSetQpSolverTest, InvalidInputThrows) {
   QuadraticProgram nan_h = qp;
   nan_h.H(1, 3) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(solver.Solve(nan_h), Error);
+  // an infinity anywhere in H, A or b (an infinite bound is a bound, not an error)
+  for (const double inf : {kInf, -kInf}) {
+    QuadraticProgram inf_h = qp;
+    inf_h.H(4, 0) = inf;
+    EXPECT_THROW(solver.Solve(inf_h), Error);
+    QuadraticProgram inf_a = qp;
+    inf_a.A_in(inf_a.A_in.rows() - 1, 5) = inf;
+    EXPECT_THROW(solver.Solve(inf_a), Error);
+    QuadraticProgram inf_b = qp;
+    inf_b.b_eq[inf_b.b_eq.size() - 1] = inf;
+    EXPECT_THROW(solver.Solve(inf_b), Error);
+  }
+  // the largest finite numbers are finite (their sum overflows, their products with 0 do not)
+  QuadraticProgram huge = qp;
+  huge.A_in.row(0).setConstant(std::numeric_limits<double>::max());
+  EXPECT_NO_THROW(solver.Solve(huge));
   QuadraticProgram nan_bound = qp;
   nan_bound.lower[0] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(solver.Solve(nan_bound), Error);
