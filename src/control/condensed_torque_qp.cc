@@ -37,6 +37,8 @@ bool CondensedTorqueQp::FindActuatedRows(const Eigen::MatrixXd& st) {
   for (int r = 0; r < n; ++r) {
     if (!driven_[r]) base_row_.push_back(r);
   }
+  actuated_block_ = nu > 0;
+  for (int i = 1; i < nu; ++i) actuated_block_ &= actuated_row_[i] == actuated_row_[0] + i;
   return true;
 }
 
@@ -74,19 +76,25 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
 
   // τ = D⁻¹(M_a θ̈ + h_a − J_p,aᵀ f) from the actuated rows of eq. (4), so ÛᵀSᵀτ = B̃(...) = K θ̈ +
   // ... with B̃ = ÛᵀSᵀD⁻¹ and K = B̃ M_a (M is symmetric: M_aᵀ is M's actuated columns)
-  m_actuated_ = dyn.M(Eigen::all, actuated_row_);
-  j_actuated_ = jp(Eigen::all, actuated_row_);
+  if (actuated_block_) {
+    m_actuated_ = dyn.M.middleCols(actuated_row_[0], nu);
+    j_actuated_ = jp.middleCols(actuated_row_[0], nu);
+  } else {
+    m_actuated_ = dyn.M(Eigen::all, actuated_row_);
+    j_actuated_ = jp(Eigen::all, actuated_row_);
+  }
   b_scaled_ = input_map * gear_.cwiseInverse().asDiagonal();
   kt_.resize(n, k + 1);
   kt_.leftCols(k).noalias() = m_actuated_ * b_scaled_.transpose();
   kt_.col(k) = terms.qacc_star;
 
-  // A θ̈ = c + A_f f with A = [M_b; J_C]: M_b θ̈ = J_p,bᵀ f − h_b (eq. 4),
-  // J_C θ̈ = −J̇_C θ̇ (eq. 6), every row scaled to |A_i| = 1. A Aᵀ = L Lᵀ makes Q₁ = AᵀL⁻ᵀ
-  // orthonormal with Aᵀ = Q₁Lᵀ, so ζ₁ = Q₁ᵀθ̈ = L⁻¹(c + A_f f); Q₁ is never formed
+  // A θ̈ = c + A_f f with A = [J_C; M_b]: J_C θ̈ = −J̇_C θ̇ (eq. 6), M_b θ̈ = J_p,bᵀ f − h_b
+  // (eq. 4), every row scaled to |A_i| = 1. A Aᵀ = L Lᵀ makes Q₁ = AᵀL⁻ᵀ orthonormal with
+  // Aᵀ = Q₁Lᵀ, so ζ₁ = Q₁ᵀθ̈ = L⁻¹(c + A_f f); Q₁ is never formed. J_C's rows come first: A_f is
+  // zero on them, so F = L⁻¹A_f is zero there too and only the base rows' corner of L is solved
   at_.resize(n, p);
-  for (int j = 0; j < nb; ++j) at_.col(j) = dyn.M.row(base_row_[j]).transpose();
-  at_.rightCols(m) = dyn.Jc.transpose();
+  at_.leftCols(m) = dyn.Jc.transpose();
+  for (int j = 0; j < nb; ++j) at_.col(m + j) = dyn.M.col(base_row_[j]);  // M is symmetric
   row_scale_ = at_.colwise().norm().cwiseInverse().transpose();
   at_ *= row_scale_.asDiagonal();
   gram_.setZero(p, p);
@@ -96,15 +104,20 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   const auto l = gram_llt_.matrixL();
   const auto l_diagonal = gram_llt_.matrixLLT().diagonal();
   if (p > 0 && !(l_diagonal.minCoeff() > kRank * l_diagonal.maxCoeff())) return false;
-  // [F ζ₁₀] = L⁻¹[A_f c]
-  f_map_.setZero(p, nf + 1);
+  // [F ζ₁₀] = L⁻¹[A_f c]: F = [0; L_bb⁻¹A_f,b] (L_bb the base rows' diagonal block of L)
+  f_map_.resize(p, nf + 1);
+  f_map_.topLeftCorner(m, nf).setZero();
+  f_map_.col(nf).head(m) = -dyn.Jcdot_qvel;
   for (int j = 0; j < nb; ++j) {
-    f_map_.row(j).head(nf) = jp.col(base_row_[j]).transpose();
-    f_map_(j, nf) = -dyn.h[base_row_[j]];
+    f_map_.row(m + j).head(nf) = jp.col(base_row_[j]).transpose();
+    f_map_(m + j, nf) = -dyn.h[base_row_[j]];
   }
-  f_map_.col(nf).tail(m) = -dyn.Jcdot_qvel;
   f_map_ = row_scale_.asDiagonal() * f_map_;
-  l.solveInPlace(f_map_);
+  gram_llt_.matrixLLT()
+      .bottomRightCorner(nb, nb)
+      .triangularView<Eigen::Lower>()
+      .solveInPlace(f_map_.bottomLeftCorner(nb, nf));
+  l.solveInPlace(f_map_.col(nf));
   // λ must show in θ̈ (a coupling with an unactuated joint): between two motors it would trade
   // against τ freely, and H would be singular
   if (ne > 0) {
@@ -139,11 +152,13 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   n_llt_.matrixL().solveInPlace(v_);  // L_N⁻¹[U_f δ]
 
   // ½fᵀH f + gᵀf: H = W_a FᵀF + U_fᵀN U_f + W_c, g = W_a Fᵀ(ζ₁₀ − t₁) + U_fᵀN δ (eq. 29), as the
-  // first nf rows and the last row of W_a[F ζ₁₀−t₁]ᵀ[F ζ₁₀−t₁] + [U_f δ]ᵀN[U_f δ]
+  // first nf rows and the last row of W_a[F ζ₁₀−t₁]ᵀ[F ζ₁₀−t₁] + [U_f δ]ᵀN[U_f δ]; F is zero on
+  // J_C's rows, so the first term sums over the base rows only (h_'s last diagonal entry, which
+  // would need the others, is not used). whole products: at these sizes Eigen's general kernel
+  // is quicker than its triangular rank update
   f_map_.col(nf) -= t1;
-  h_.setZero(nf + 1, nf + 1);
-  h_.selfadjointView<Eigen::Lower>().rankUpdate(f_map_.transpose(), w_a_);
-  h_.selfadjointView<Eigen::Lower>().rankUpdate(v_.transpose());
+  h_.noalias() = w_a_ * f_map_.bottomRows(nb).transpose() * f_map_.bottomRows(nb);
+  h_.noalias() += v_.transpose() * v_;
   Eigen::MatrixXd& h = qp_.H;
   h = h_.topLeftCorner(nf, nf);
   h.diagonal().head(nc) += PointForceWeights(terms);

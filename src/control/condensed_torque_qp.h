@@ -43,6 +43,7 @@ class CondensedTorqueQp {
   Eigen::MatrixXd st_;  // the Sᵀ they were found for
   bool structured_ = false;
   std::vector<int> actuated_row_, base_row_;
+  bool actuated_block_ = false;            // actuated_row_ is one run of consecutive rows
   std::vector<char> driven_;
   Eigen::VectorXd gear_;
   Eigen::MatrixXd at_;                     // Aᵀ = [M_bᵀ J_Cᵀ], each column scaled to 1
