@@ -61,10 +61,9 @@ Eigen::MatrixXd InverseInertiaLower(const mjModel* m, const mjData* d) {
     column[i] = 1;
     for (int r = i; r >= 0; r = m->dof_parentid[r]) {
       const mjtNum* l = d->qLD + m->dof_Madr[r] + 1;
-      for (int a = m->dof_parentid[r]; a >= 0; a = m->dof_parentid[a]) {
-        column[a] -= *l++ * column[r];
-      }
-      column[r] *= d->qLDiagSqrtInv[r];
+      const double x = column[r];  // final here: held in a register, not reloaded per store
+      for (int a = m->dof_parentid[r]; a >= 0; a = m->dof_parentid[a]) column[a] -= *l++ * x;
+      column[r] = x * d->qLDiagSqrtInv[r];
     }
   }
   // M⁻¹(i, j) = Σ_r S(r, i) S(r, j) over r ≤ j ≤ i (an ancestor's index is below its
