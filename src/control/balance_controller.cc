@@ -120,8 +120,11 @@ ControlStep BalanceController::Step(const mjData* measured, bool forwarded) {
     at_state = scratch_.get();
   }
   UpdateContactSurfaces(m_, at_state, &surfaces_);
-  TorqueProblemTerms terms{&dyn, ContactPointJacobian(m_, at_state, surfaces_), step.u_star,
-                           qacc_star, w_c_, contact_points_};
+  // the contact points' jacobians from their bodies', the first rows of J_C
+  Eigen::MatrixXd corner_jacobian =
+      ContactPointJacobian(m_, at_state, surfaces_, contact_bodies_, dyn.Jc);
+  TorqueProblemTerms terms{&dyn, std::move(corner_jacobian), step.u_star, qacc_star, w_c_,
+                           contact_points_};
   auto qp_start = std::chrono::steady_clock::now();
   TorqueSolution solution = optimizer_.Solve(terms);
   step.qp_us = MicrosecondsSince(qp_start);

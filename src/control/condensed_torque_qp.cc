@@ -1,6 +1,7 @@
 #include "control/condensed_torque_qp.h"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include <Eigen/SVD>
@@ -62,7 +63,10 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
     return false;
   }
   // Sᵀ of joint motors is the same every step
-  if (!(st_.size() == dyn.St.size() && st_ == dyn.St)) {
+  // (compared as bytes: one pass, where == compares entry by entry; a ±0 that differs in its
+  // sign only finds the rows again)
+  if (!(st_.rows() == dyn.St.rows() && st_.cols() == dyn.St.cols() &&
+        std::memcmp(st_.data(), dyn.St.data(), sizeof(double) * st_.size()) == 0)) {
     st_ = dyn.St;
     structured_ = FindActuatedRows(st_);
   }

@@ -322,4 +322,43 @@ Eigen::MatrixXd ContactPointJacobian(const mjModel* m, const mjData* d,
   return jac;
 }
 
+Eigen::MatrixXd ContactPointJacobian(const mjModel* m, const mjData* d,
+                                     const std::vector<ContactSurface>& surfaces,
+                                     const std::vector<int>& bodies,
+                                     const Eigen::MatrixXd& body_jacobian) {
+  const int nv = m->nv;
+  Eigen::MatrixXd jac(3 * CountContactPoints(surfaces), nv);
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacp;
+  int row = 0;
+  for (size_t s = 0; s < surfaces.size(); ++s) {
+    const ContactSurface& surface = surfaces[s];
+    const bool from_body = s < bodies.size() && bodies[s] == surface.body &&
+                           body_jacobian.rows() >= 6 * static_cast<Eigen::Index>(s + 1);
+    if (!from_body) {
+      jacp.resize(3, nv);
+      for (const Eigen::Vector3d& point : surface.points) {
+        mj_jac(m, d, jacp.data(), nullptr, point.data(), surface.body);
+        jac.middleRows(row, 3) = jacp;
+        row += 3;
+      }
+      continue;
+    }
+    // v + ω × r column by column (a column's 6 rows are contiguous), r from the body's origin
+    const Eigen::Vector3d origin = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * surface.body);
+    for (int c = 0; c < nv; ++c) {
+      const double* vw = body_jacobian.col(c).data() + 6 * s;
+      double* out = jac.col(c).data() + row;
+      for (const Eigen::Vector3d& point : surface.points) {
+        const Eigen::Vector3d r = point - origin;
+        out[0] = vw[0] + (vw[4] * r.z() - vw[5] * r.y());
+        out[1] = vw[1] + (vw[5] * r.x() - vw[3] * r.z());
+        out[2] = vw[2] + (vw[3] * r.y() - vw[4] * r.x());
+        out += 3;
+      }
+    }
+    row += 3 * surface.size();
+  }
+  return jac;
+}
+
 }  // namespace hbal

@@ -92,6 +92,14 @@ std::vector<int> ContactPointCounts(const std::vector<ContactSurface>& surfaces)
 // 3·points x nv; d needs mj_kinematics and mj_comPos (mj_jac)
 Eigen::MatrixXd ContactPointJacobian(const mjModel* m, const mjData* d,
                                      const std::vector<ContactSurface>& surfaces);
+// the same from the jacobians of the surfaces' bodies at their origins (ContactJacobian's rows,
+// 6 a body in surface order, translational first): J_p = J_v − [p − x_b]× J_ω, no tree walk
+// (equal to mj_jac's to rounding); bodies are the bodies of body_jacobian's blocks, and a
+// surface on another body than its block's is taken through mj_jac
+Eigen::MatrixXd ContactPointJacobian(const mjModel* m, const mjData* d,
+                                     const std::vector<ContactSurface>& surfaces,
+                                     const std::vector<int>& bodies,
+                                     const Eigen::MatrixXd& body_jacobian);
 
 // the convex hull of points (andrew's monotone chain): their indices counter-clockwise from the
 // lowest x (then y); a point at most `tolerance` from the line through its neighbours (and a

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "model/constrained_dynamics.h"
 #include "model/error.h"
 #include "model/robot.h"
 #include "model/tangent.h"
@@ -226,6 +227,30 @@ TEST_F(HumanoidSoleTest, ContactPointJacobianIsTheDerivativeOfTheCarriedPoints) 
   EXPECT_GT(worst, 0.0);  // the differences are real numbers, not copies
   // and not trivially zero: a hip pitch moves the foot ~0.8 m/rad
   EXPECT_GT(jac.col(m_->jnt_dofadr[mj_name2id(m_, mjOBJ_JOINT, "left_hip_pitch")]).norm(), 0.5);
+}
+
+// from the bodies' jacobians (J_v − [p − x_b]× J_ω, what the controller uses every tick) the
+// same as mj_jac's, point by point, at a pose away from upright: 1e-12 m/rad, rounding of
+// entries up to ~1 m/rad; a surface whose body is not its block's is taken through mj_jac
+TEST_F(HumanoidSoleTest, ContactPointJacobianFromTheBodiesJacobiansIsMujocos) {
+  VectorXd qpos = robot_.PoseQpos("upright");
+  mjData* d = robot_.data();
+  PoseAt(m_, d, qpos);
+  std::vector<ContactSurface> soles = FindContactSurfaces(m_, d, feet_);
+  for (int i = 7; i < m_->nq; ++i) qpos[i] += 0.05 * std::sin(3.0 * i);
+  qpos[4] = 0.05;
+  qpos.segment<4>(3).normalize();
+  PoseAt(m_, d, qpos);
+  UpdateContactSurfaces(m_, d, &soles);
+  const Eigen::MatrixXd expected = ContactPointJacobian(m_, d, soles);
+  const Eigen::MatrixXd bodies = ContactJacobian(m_, d, feet_);
+  EXPECT_LT((ContactPointJacobian(m_, d, soles, feet_, bodies) - expected).cwiseAbs().maxCoeff(),
+            1e-12);
+  EXPECT_GT(expected.cwiseAbs().maxCoeff(), 0.5);
+  // the blocks in the other order: neither surface is its block's body, both through mj_jac
+  const std::vector<int> swapped = {feet_[1], feet_[0]};
+  EXPECT_EQ(ContactPointJacobian(m_, d, soles, swapped, ContactJacobian(m_, d, swapped)),
+            expected);
 }
 
 TEST(ContactSurfaceTest, MujocoHumanoidsCapsuleFeetGiveTheirBottomSegmentEnds) {
