@@ -1,7 +1,10 @@
 #include "render/render_thread.h"
 
+#include <stdlib.h>
+
 #include <algorithm>
 #include <chrono>
+#include <mutex>
 #include <utility>
 
 #include "model/error.h"
@@ -13,6 +16,16 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// llvmpipe rasterises on threads of its own (LP_NUM_THREADS, default one a core), read when
+// mesa makes its screen, which all osmesa contexts share. with renderers on threads of their
+// own that only hands each frame to another thread and back: 0 rasterises on the drawing
+// thread (the same pixels, ~6 % less cpu for a rendered run: docs/speed.md). set once, before
+// any renderer of ours is made, on the caller's thread; a value the user set is kept
+void RasteriseOnDrawingThreads() {
+  static std::once_flag once;
+  std::call_once(once, [] { setenv("LP_NUM_THREADS", "0", /*overwrite=*/0); });
+}
+
 }  // namespace
 
 RenderThread::RenderThread(const mjModel* m, int width, int height, const std::string& camera,
@@ -22,6 +35,7 @@ RenderThread::RenderThread(const mjModel* m, int width, int height, const std::s
     throw Error("render thread: " + std::to_string(threads) + " threads and " +
                 std::to_string(slots) + " slots (need 1 <= threads <= slots)");
   }
+  if (threads > 1) RasteriseOnDrawingThreads();
   for (int i = 0; i < slots; ++i) {
     slots_.push_back(std::make_unique<FrameJob>(m));
     free_.push_back(slots_.back().get());

@@ -38,7 +38,9 @@ struct FrameJob {
 // or of a draw stops the threads and is thrown by the next Acquire or Finish. a frame is a
 // function of its scene only: the pictures do not depend on the number of threads
 // (tests/render/render_thread_test.cc). two threads draw two frames at once: llvmpipe's own
-// threads share only the rasterisation of a frame, and as much again is serial (docs/speed.md)
+// threads share only the rasterisation of a frame, and as much again is serial (docs/speed.md);
+// with more than one thread llvmpipe rasterises on the drawing threads (LP_NUM_THREADS=0 unless
+// set: render_thread.cc)
 class RenderThread {
  public:
   using Sink = std::function<void(const FrameJob& job)>;
