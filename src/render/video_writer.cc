@@ -51,11 +51,12 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     std::snprintf(rate, sizeof(rate), "%.6g", fps);
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     // the temporary's name has no .mp4 ending: the format is given
-    // x264's veryfast preset: 40 % of medium's cpu for the same size at its default quality
-    // (crf 23), measured on a run's 90 frames (docs/speed.md)
+    // x264's ultrafast preset at its default quality (crf 23): ffmpeg's cpu for a run's 90
+    // frames 0.58 s with veryfast (itself 40 % of medium's), 0.31 s with ultrafast; the file
+    // 161 -> 641 kB (no cabac, b-frames or deblocking; docs/speed.md)
     const std::vector<std::string> argv = {
         "ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size,
-        "-r", rate, "-i", "pipe:0", "-c:v", "libx264", "-preset", "veryfast", "-pix_fmt",
+        "-r", rate, "-i", "pipe:0", "-c:v", "libx264", "-preset", "ultrafast", "-pix_fmt",
         "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_path_};
     SubprocessOptions options;
     options.stdin_pipe = true;
