@@ -17,6 +17,8 @@ namespace hbal {
 namespace {
 
 constexpr int kMaxGeom = 2000;  // model geoms + decor + contact lines
+// the shadow map's side at most (the header: 2048 -> 1024)
+constexpr int kMaxShadowSize = 1024;
 
 OSMesaContext Os(void* context) { return static_cast<OSMesaContext>(context); }
 
@@ -81,11 +83,12 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height,
   try {
     MakeCurrent();
     // the render context from a copy: the offscreen buffer raised to the image size when the
-    // model's is smaller, and single-sampled (see the header)
+    // model's is smaller, single-sampled and with a shadow map of 1024 at most (see the header)
     std::unique_ptr<mjModel, void (*)(mjModel*)> copy(mj_copyModel(nullptr, m), mj_deleteModel);
     copy->vis.global.offwidth = std::max(width, m->vis.global.offwidth);
     copy->vis.global.offheight = std::max(height, m->vis.global.offheight);
     copy->vis.quality.offsamples = 0;
+    copy->vis.quality.shadowsize = std::min(m->vis.quality.shadowsize, kMaxShadowSize);
     mjr_makeContext(copy.get(), &con_, mjFONTSCALE_150);
     context_made_ = true;
     mjr_setBuffer(mjFB_OFFSCREEN, &con_);

@@ -60,7 +60,9 @@ class SceneBuilder {
 // context is then made from a private copy of the model with both raised to the image size.
 // the copy also sets <quality offsamples="0">: no multisampling, 4x the fragment work in
 // software for anti-aliased edges (2.5x a frame's cost, docs/speed.md); the edges are the only
-// pixels that differ (tests/render/reference_frame_test.cc).
+// pixels that differ (tests/render/reference_frame_test.cc). and its shadow map is 1024 x 1024
+// at most (<quality shadowsize>; robot A's 2048): ~10 % of a frame's cpu, the shadows' edges
+// move by a pixel here and there (the same test).
 // mujoco errors during set-up reach mju_user_error: install a throwing handler (Robot::Load
 // does) to get hbal::Error instead of an exit.
 class OffscreenRenderer {

@@ -3,7 +3,9 @@
 // the side camera at 320 x 240 with a 200 N push arrow at the right shoulder, the contact-force
 // lines and the time text, made by the old OffscreenRenderer::Render from this state.
 // what changed on purpose: no multisampling (2.5x cheaper in software, docs/speed.md), so the
-// pixels along edges are no longer blended with the background; every other pixel is the same.
+// pixels along edges are no longer blended with the background; and a 1024 shadow map instead of
+// the model's 2048 (~10 % of a frame's cpu), so the shadows' edges move by a pixel in places.
+// every other pixel is the same.
 #include <algorithm>
 #include <cstdlib>
 #include <string>
@@ -81,9 +83,10 @@ TEST(ReferenceFrameTest, OnlyTheEdgesDifferFromTheOldRenderersFrame) {
   const double pixels = double(kWidth) * kHeight;
   std::printf("differ %.4f, by more than 32 levels %.4f, outside %ld, mean %.3f\n",
               differ / pixels, far / pixels, outside, sum / pixels);
-  // measured: 2.0 % of the pixels differ, 0.38 % by more than 32 levels, 5 outside their
-  // neighbourhood, a mean difference of 0.31 levels. without the push arrow 116 pixels are
-  // outside, without the contact-force lines 121: 20 catches a missing line, arrow or shadow
+  // measured: 2.0 % of the pixels differ, 0.40 % by more than 32 levels, 5 outside their
+  // neighbourhood, a mean difference of 0.33 levels (with the 2048 shadow map: 2.0 %, 0.38 %, 5,
+  // 0.31; a 512 one: 2.0 %, 0.42 %, 7, 0.34). without the push arrow 116 pixels are outside,
+  // without the contact-force lines 121: 20 catches a missing line, arrow or shadow
   EXPECT_LT(differ / pixels, 0.04);
   EXPECT_LT(far / pixels, 0.008);
   EXPECT_LT(outside, 20);
