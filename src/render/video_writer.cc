@@ -53,11 +53,12 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     // the temporary's name has no .mp4 ending: the format is given
     // x264's ultrafast preset at its default quality (crf 23): ffmpeg's cpu for a run's 90
     // frames 0.58 s with veryfast (itself 40 % of medium's), 0.31 s with ultrafast; the file
-    // 161 -> 641 kB (no cabac, b-frames or deblocking; docs/speed.md)
+    // 161 -> 641 kB (no cabac, b-frames or deblocking; docs/speed.md). one encoder thread: it
+    // runs beside the render threads anyway, and x264's frame threads only add wake-ups
     const std::vector<std::string> argv = {
         "ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size,
-        "-r", rate, "-i", "pipe:0", "-c:v", "libx264", "-preset", "ultrafast", "-pix_fmt",
-        "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_path_};
+        "-r", rate, "-i", "pipe:0", "-c:v", "libx264", "-preset", "ultrafast", "-threads",
+        "1", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_path_};
     SubprocessOptions options;
     options.stdin_pipe = true;
     options.stdout_file = log_path_;
