@@ -40,17 +40,10 @@ RenderThread::RenderThread(const mjModel* m, int width, int height, const std::s
     slots_.push_back(std::make_unique<FrameJob>(m));
     free_.push_back(slots_.back().get());
   }
+  // the threads make their renderers while the caller goes on (a run's own set-up, the first
+  // scenes): an error of theirs comes from the next Acquire or Finish
   for (int i = 0; i < threads; ++i) {
     threads_.emplace_back(&RenderThread::Run, this, width, height, camera);
-  }
-  std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [&] { return started_ == threads; });
-  if (error_) {
-    abandon_ = true;
-    lock.unlock();
-    changed_.notify_all();
-    for (std::thread& thread : threads_) thread.join();
-    std::rethrow_exception(error_);
   }
 }
 
@@ -81,9 +74,7 @@ void RenderThread::Run(int width, int height, const std::string& camera) {
     error = std::current_exception();
   }
   std::unique_lock<std::mutex> lock(mutex_);
-  ++started_;
   if (error) Fail(error);
-  changed_.notify_all();
   if (!renderer) return;
   for (;;) {
     changed_.wait(lock, [this] { return abandon_ || stop_ || !queue_.empty(); });

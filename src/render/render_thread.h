@@ -34,13 +34,13 @@ struct FrameJob {
 // each thread has an opengl context of its own (made, used and freed there) and draws whichever
 // frame is next; the sink gets the drawn frames one at a time in submission order, on one of the
 // threads. the caller builds each frame's scene with builder() into a slot from Acquire, then
-// Submits it. an error of a renderer's set-up is thrown by the constructor; an error of the sink
-// or of a draw stops the threads and is thrown by the next Acquire or Finish. a frame is a
-// function of its scene only: the pictures do not depend on the number of threads
-// (tests/render/render_thread_test.cc). two threads draw two frames at once: llvmpipe's own
-// threads share only the rasterisation of a frame, and as much again is serial (docs/speed.md);
-// with more than one thread llvmpipe rasterises on the drawing threads (LP_NUM_THREADS=0 unless
-// set: render_thread.cc)
+// Submits it. an unknown camera is thrown by the constructor; the threads make their renderers
+// while the caller goes on, and an error of that set-up, of the sink or of a draw stops the
+// threads and is thrown by the next Acquire or Finish. a frame is a function of its scene only:
+// the pictures do not depend on the number of threads (tests/render/render_thread_test.cc). two
+// threads draw two frames at once: llvmpipe's own threads share only the rasterisation of a
+// frame, and as much again is serial (docs/speed.md); with more than one thread llvmpipe
+// rasterises on the drawing threads (LP_NUM_THREADS=0 unless set: render_thread.cc)
 class RenderThread {
  public:
   using Sink = std::function<void(const FrameJob& job)>;
@@ -82,7 +82,6 @@ class RenderThread {
   std::vector<FrameJob*> drawn_;  // drawn, not yet sunk, any order
   long submitted_ = 0, sunk_ = 0;
   bool sinking_ = false;  // a thread is in the sink
-  int started_ = 0;       // renderers made (or failed: error_)
   bool stop_ = false;     // no more frames: end when all are sunk
   bool abandon_ = false;  // end now
   bool finished_ = false;

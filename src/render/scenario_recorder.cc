@@ -45,7 +45,8 @@ ScenarioRecorder::ScenarioRecorder(const mjModel* m, const RenderSpec& spec,
       folder_(folder),
       before_write_(std::move(before_write)),
       half_step_(0.5 * timestep) {
-  // the renderer first: an unknown camera fails before a file or a process is made
+  // the renderer first: an unknown camera fails before a file or a process is made (the render
+  // threads make their contexts meanwhile)
   if (render_threads > 0) {
     thread_ = std::make_unique<RenderThread>(
         m, spec.width, spec.height, spec.camera, [this](const FrameJob& job) { Sink(job); },

@@ -111,6 +111,19 @@ TEST(RenderThreadTest, UnknownCameraThrowsFromTheConstructor) {
                Error);
 }
 
+TEST(RenderThreadTest, RendererSetUpErrorComesFromFinish) {
+  // the renderers are made on their threads while the caller goes on: a size no renderer takes
+  // is not thrown by the constructor but by Finish (or an Acquire after the threads failed)
+  Robot robot = testing::UprightHumanoid();
+  RenderThread render(robot.model(), 0, kHeight, "side", [](const FrameJob&) {});
+  try {
+    render.Finish();
+    ADD_FAILURE() << "Finish did not throw";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("image size 0x"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RenderThreadTest, DestroyedWithFramesInFlightStops) {
   // the frames still queued are dropped; the test is that this returns (and frees the contexts)
   Robot robot = testing::UprightHumanoid();
