@@ -57,8 +57,8 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     // runs beside the render threads anyway, and x264's frame threads only add wake-ups
     const std::vector<std::string> argv = {
         "ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size,
-        "-r", rate, "-i", "pipe:0", "-c:v", "libx264", "-preset", "ultrafast", "-threads",
-        "1", "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_path_};
+        "-r", rate, "-i", "pipe:0", "-c:v", "libx264", "-preset", "ultrafast", "-threads", "1",
+        "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_path_};
     SubprocessOptions options;
     options.stdin_pipe = true;
     options.stdout_file = log_path_;
