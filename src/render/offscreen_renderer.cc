@@ -19,8 +19,30 @@ namespace {
 constexpr int kMaxGeom = 2000;  // model geoms + decor + contact lines
 // the shadow map's side at most (the header: 2048 -> 1024)
 constexpr int kMaxShadowSize = 1024;
+// a finite plane's grid of quads, at most this many a side (the header)
+constexpr double kMaxPlaneQuads = 40;
 
 OSMesaContext Os(void* context) { return static_cast<OSMesaContext>(context); }
+
+// whether every light of m is directional (the headlight is)
+bool OnlyDirectionalLights(const mjModel* m) {
+  for (int i = 0; i < m->nlight; ++i) {
+    if (!m->light_directional[i]) return false;
+  }
+  return true;
+}
+
+// a finite plane is drawn as a grid of quads, its lines geom_size[2] apart (at most
+// mjMAXPLANEGRID a side); lit by directional lights only its specular highlights depend on the
+// grid: coarser lines, kMaxPlaneQuads a side at most
+void CoarsenPlaneGrids(mjModel* m) {
+  if (!OnlyDirectionalLights(m)) return;  // a spot or point light's pool needs the grid
+  for (int i = 0; i < m->ngeom; ++i) {
+    mjtNum* size = m->geom_size + 3 * i;
+    if (m->geom_type[i] != mjGEOM_PLANE || size[0] <= 0 || size[1] <= 0) continue;
+    size[2] = std::max(size[2], 2 * std::max(size[0], size[1]) / kMaxPlaneQuads);
+  }
+}
 
 }  // namespace
 
@@ -83,12 +105,14 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, int width, int height,
   try {
     MakeCurrent();
     // the render context from a copy: the offscreen buffer raised to the image size when the
-    // model's is smaller, single-sampled and with a shadow map of 1024 at most (see the header)
+    // model's is smaller, single-sampled, with a shadow map of 1024 at most and coarser plane
+    // grids (see the header)
     std::unique_ptr<mjModel, void (*)(mjModel*)> copy(mj_copyModel(nullptr, m), mj_deleteModel);
     copy->vis.global.offwidth = std::max(width, m->vis.global.offwidth);
     copy->vis.global.offheight = std::max(height, m->vis.global.offheight);
     copy->vis.quality.offsamples = 0;
     copy->vis.quality.shadowsize = std::min(m->vis.quality.shadowsize, kMaxShadowSize);
+    CoarsenPlaneGrids(copy.get());
     mjr_makeContext(copy.get(), &con_, mjFONTSCALE_150);
     context_made_ = true;
     mjr_setBuffer(mjFB_OFFSCREEN, &con_);

@@ -62,7 +62,11 @@ class SceneBuilder {
 // software for anti-aliased edges (2.5x a frame's cost, docs/speed.md); the edges are the only
 // pixels that differ (tests/render/reference_frame_test.cc). and its shadow map is 1024 x 1024
 // at most (<quality shadowsize>; robot A's 2048): ~10 % of a frame's cpu, the shadows' edges
-// move by a pixel here and there (the same test).
+// move by a pixel here and there (the same test). and, when all the model's lights are
+// directional, a finite plane's grid (its size[2], the lines' spacing) has 40 quads a side at
+// most: robot A's floor, 20 m with lines 0.1 m apart, was 200 x 200 quads drawn three times a
+// frame (the scene, the shadow map, the shadowed light), ~40 % of a frame's cpu; only its
+// specular highlights depend on the grid (17 pixels of 640 x 480 1-2 levels off).
 // mujoco errors during set-up reach mju_user_error: install a throwing handler (Robot::Load
 // does) to get hbal::Error instead of an exit.
 class OffscreenRenderer {

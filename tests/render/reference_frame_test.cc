@@ -4,7 +4,9 @@
 // lines and the time text, made by the old OffscreenRenderer::Render from this state.
 // what changed on purpose: no multisampling (2.5x cheaper in software, docs/speed.md), so the
 // pixels along edges are no longer blended with the background; and a 1024 shadow map instead of
-// the model's 2048 (~10 % of a frame's cpu), so the shadows' edges move by a pixel in places.
+// the model's 2048 (~10 % of a frame's cpu), so the shadows' edges move by a pixel in places;
+// and the floor drawn as 40 x 40 quads instead of 200 x 200 (~40 % of a frame's cpu), which moves
+// only its specular highlights (a few pixels by 1-2 levels: none of the figures below changed).
 // every other pixel is the same.
 #include <algorithm>
 #include <cstdlib>
