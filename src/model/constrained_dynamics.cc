@@ -206,9 +206,15 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
       throw Error("dynamics: the contact constraints are not independent at this pose "
                   "(J_C is rank-deficient)");
     }
-    // M⁻¹ J_Cᵀ (J_C M⁻¹ J_Cᵀ)⁻¹ J_C M⁻¹ = Wᵀ W with W = L⁻¹ J_C M⁻¹
-    const Eigen::MatrixXd w = a_llt.matrixL().solve(x.transpose());
-    m_inv.selfadjointView<Eigen::Lower>().rankUpdate(w.transpose(), -1);
+    // M⁻¹ J_Cᵀ (J_C M⁻¹ J_Cᵀ)⁻¹ J_C M⁻¹ = Wᵀ W with Wᵀ = M⁻¹ J_Cᵀ L⁻ᵀ, solved column by column
+    // with axpys down its contiguous columns (Eigen's blocked solve costs 7x at 12 x 12)
+    Eigen::MatrixXd wt = x;
+    const Eigen::MatrixXd& l = a_llt.matrixLLT();
+    for (Eigen::Index j = 0; j < wt.cols(); ++j) {
+      for (Eigen::Index k = 0; k < j; ++k) wt.col(j) -= l(j, k) * wt.col(k);
+      wt.col(j) /= l(j, j);
+    }
+    m_inv.selfadjointView<Eigen::Lower>().rankUpdate(wt, -1);
     if (all) dyn.phi = -x * a_llt.solve(dyn.Jcdot_qvel);
   }
   // one triangle, copied to the other: Φ is symmetric to the last bit
