@@ -84,10 +84,8 @@ def of(a, b, a_cpu):
     return f" ({a:.3g} / {b:.3g} µs{cpu})"
 tick_cpu = micros("BM_ControllerTick/active_set/iterations:3000", "cpu_time")
 phi_cpu = micros("BM_PhiAtOnePose", "cpu_time")
-rows.append(("tick / mj_step", ratio(tick, step), "<=", 0.5, "", of(tick, step, tick_cpu)))
-rows.append(("Φ / mj_step", ratio(phi, step), "<=", 0.5, "", of(phi, step, phi_cpu)))
 # the tick reading mj_step1's kinematics and dynamics (BalanceController::Step(d, true)), as a
-# loop calling mj_step1, the controller, then mj_step2 would: (mj_step1 + tick) − mj_step1
+# loop calling mj_step1, the controller, then mj_step2 does: (mj_step1 + tick) − mj_step1
 step1 = micros("BM_MjStep1Then/nothing/iterations:3000")
 step1_tick = micros("BM_MjStep1Then/shared_tick/iterations:3000")
 shared = step1_tick - step1 if step1 is not None and step1_tick is not None else None
@@ -95,8 +93,12 @@ step1_cpu = micros("BM_MjStep1Then/nothing/iterations:3000", "cpu_time")
 step1_tick_cpu = micros("BM_MjStep1Then/shared_tick/iterations:3000", "cpu_time")
 shared_cpu = (step1_tick_cpu - step1_cpu
               if step1_cpu is not None and step1_tick_cpu is not None else None)
-rows.append(("tick sharing mj_step1's kinematics / mj_step", ratio(shared, step), "<=", 0.5, "",
-             of(shared, step, shared_cpu)))
+# the tick as the run loop calls it first (src/scenario/simulation.cc), then on its own
+rows.append(("tick as the run loop calls it (mj_step1's kinematics shared) / mj_step",
+             ratio(shared, step), "<=", 0.5, "", of(shared, step, shared_cpu)))
+rows.append(("tick on its own (its own kinematics) / mj_step", ratio(tick, step), "<=", 0.5, "",
+             of(tick, step, tick_cpu)))
+rows.append(("Φ / mj_step", ratio(phi, step), "<=", 0.5, "", of(phi, step, phi_cpu)))
 render = "BM_ShoulderPushRealtime/render/iterations:1/repeats:3/manual_time"
 plain = "BM_ShoulderPushRealtime/no_render/iterations:1/repeats:5/manual_time"
 rows.append(("shoulder push rendered, real-time factor (all cores)",
