@@ -43,7 +43,6 @@ double JointErrorSquared(const mjModel* m, const Eigen::VectorXd& qpos0, const m
       .squaredNorm();
 }
 
-
 // the reduced model of a controller under its own lqr and observer, from the measured state
 std::unique_ptr<ReducedSimulation> StartReducedSimulation(const BalanceController& controller,
                                                           const ControllerSpec& spec,

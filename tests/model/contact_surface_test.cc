@@ -95,6 +95,19 @@ class HumanoidSoleTest : public ::testing::Test {
   HumanoidSoleTest() : robot_(Robot::Load(testing::HumanoidPath())), m_(robot_.model()) {
     feet_ = robot_.BodyIds({"left_foot", "right_foot"});
   }
+  // the soles found at upright (d's kinematics left there), and a pose away from upright, so
+  // that no jacobian entry vanishes by symmetry
+  std::vector<ContactSurface> UprightSoles(mjData* d) {
+    PoseAt(m_, d, robot_.PoseQpos("upright"));
+    return FindContactSurfaces(m_, d, feet_);
+  }
+  VectorXd TiltedPose() {
+    VectorXd qpos = robot_.PoseQpos("upright");
+    for (int i = 7; i < m_->nq; ++i) qpos[i] += 0.05 * std::sin(3.0 * i);
+    qpos[4] = 0.05;
+    qpos.segment<4>(3).normalize();
+    return qpos;
+  }
   Robot robot_;
   const mjModel* m_;
   std::vector<int> feet_;
@@ -185,14 +198,9 @@ TEST_F(HumanoidSoleTest, ATiltedFootStandsOnItsLowestEdgeAndACarriedSoleKeepsIts
 }
 
 TEST_F(HumanoidSoleTest, ContactPointJacobianIsTheDerivativeOfTheCarriedPoints) {
-  // a pose away from upright, so no entry vanishes by symmetry; the soles found at upright
-  VectorXd qpos = robot_.PoseQpos("upright");
   mjData* d = robot_.data();
-  PoseAt(m_, d, qpos);
-  std::vector<ContactSurface> soles = FindContactSurfaces(m_, d, feet_);
-  for (int i = 7; i < m_->nq; ++i) qpos[i] += 0.05 * std::sin(3.0 * i);
-  qpos[4] = 0.05;
-  qpos.segment<4>(3).normalize();
+  const std::vector<ContactSurface> soles = UprightSoles(d);
+  const VectorXd qpos = TiltedPose();
   auto points_at = [&](const VectorXd& q) {
     PoseAt(m_, d, q);
     std::vector<ContactSurface> moved = soles;
@@ -233,14 +241,9 @@ TEST_F(HumanoidSoleTest, ContactPointJacobianIsTheDerivativeOfTheCarriedPoints) 
 // same as mj_jac's, point by point, at a pose away from upright: 1e-12 m/rad, rounding of
 // entries up to ~1 m/rad; a surface whose body is not its block's is taken through mj_jac
 TEST_F(HumanoidSoleTest, ContactPointJacobianFromTheBodiesJacobiansIsMujocos) {
-  VectorXd qpos = robot_.PoseQpos("upright");
   mjData* d = robot_.data();
-  PoseAt(m_, d, qpos);
-  std::vector<ContactSurface> soles = FindContactSurfaces(m_, d, feet_);
-  for (int i = 7; i < m_->nq; ++i) qpos[i] += 0.05 * std::sin(3.0 * i);
-  qpos[4] = 0.05;
-  qpos.segment<4>(3).normalize();
-  PoseAt(m_, d, qpos);
+  std::vector<ContactSurface> soles = UprightSoles(d);
+  PoseAt(m_, d, TiltedPose());
   UpdateContactSurfaces(m_, d, &soles);
   const Eigen::MatrixXd expected = ContactPointJacobian(m_, d, soles);
   const Eigen::MatrixXd bodies = ContactJacobian(m_, d, feet_);
