@@ -1,14 +1,19 @@
 // benchmarks of the simulation: one mj_step of the robot, and the closed-loop real-time factor
 // of the shoulder push (3 s) with and without rendering.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include <Eigen/Core>
 #include <benchmark/benchmark.h>
 
 #include "model/robot.h"
 #include "render/scenario_recorder.h"
+#include "scenario/run_setup.h"
 #include "scenario/simulation.h"
 #include "shoulder_push.h"
 #include "../tests/temp_dir.h"
@@ -80,6 +85,61 @@ BENCHMARK_CAPTURE(BM_ShoulderPushRealtime, no_render, false)
 BENCHMARK_CAPTURE(BM_ShoulderPushRealtime, render, true)
     ->Iterations(1)
     ->Repetitions(3)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+
+// the unrendered run's ceiling: the shoulder push's own 3000 physics steps alone, as the run
+// loop calls them (mj_step1, the torques and the push, mj_step2), with the torques and push
+// forces its controller applied replayed from one recorded run: no controller, recorders or
+// set-up. replay_deviation: the largest |qpos − the run's| over the steps (0: the same
+// trajectory, so the same contacts and the same work for mujoco's constraint solver)
+void BM_ShoulderPushPhysics(benchmark::State& state) {
+  InstallMujocoErrorHandler();
+  Scenario scenario = LoadScenario(SourcePath("scenarios/push_shoulder_k5.yaml"));
+  scenario.solver_check = 0;
+  std::vector<Eigen::VectorXd> ctrl, xfrc, qpos;
+  RunCallbacks callbacks;
+  callbacks.on_step = [&](double, const mjModel* m, const mjData* d,
+                          const std::vector<PushArrow>&) {
+    ctrl.push_back(Eigen::Map<const Eigen::VectorXd>(d->ctrl, m->nu));
+    xfrc.push_back(Eigen::Map<const Eigen::VectorXd>(d->xfrc_applied, 6 * m->nbody));
+    qpos.push_back(Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq));
+  };
+  const RunResult run = RunScenario(scenario, callbacks);
+  const RunSetup setup = BuildRunSetup(scenario);
+  const mjModel* m = setup.robot.model();
+  MjDataPtr data = setup.robot.MakeData();
+  mjData* d = data.get();
+  const int steps = static_cast<int>(ctrl.size());
+  double deviation = 0, wall = 0;
+  for (auto _ : state) {
+    mj_resetData(m, d);
+    mju_copy(d->qpos, setup.initial_qpos.data(), m->nq);
+    mj_forward(m, d);
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < steps; ++i) {
+      mj_step1(m, d);
+      mju_copy(d->ctrl, ctrl[i].data(), m->nu);
+      mju_copy(d->xfrc_applied, xfrc[i].data(), 6 * m->nbody);
+      mj_step2(m, d);
+      deviation = std::max(deviation, (Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq) -
+                                       qpos[i]).cwiseAbs().maxCoeff());
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    state.SetIterationTime(seconds);
+    wall += seconds;
+  }
+  state.counters["realtime_factor"] = run.simulated * state.iterations() / wall;
+  state.counters["replay_deviation"] = deviation;
+  // the run's controller ticks: every step until the fall (after it the robot is passive)
+  const double controlled = run.fell ? run.fall_time : run.simulated;
+  state.counters["ticks"] = std::round(controlled / run.timestep);
+  state.counters["simulated"] = run.simulated;
+}
+BENCHMARK(BM_ShoulderPushPhysics)
+    ->Iterations(1)
+    ->Repetitions(5)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond);
 

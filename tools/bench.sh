@@ -105,6 +105,18 @@ rows.append(("shoulder push rendered, real-time factor (all cores)",
              counter(render, "realtime_factor"), ">=", 1.0, "x", ""))
 rows.append(("shoulder push without rendering, real-time factor", counter(plain, "realtime_factor"),
              ">=", 25.0, "x", ""))
+# the unrendered goal's ceiling on this machine: the push's own physics steps alone, then with
+# the controller's ticks (every step until the fall) at the tick goal, 0.5 mj_step each
+physics = "BM_ShoulderPushPhysics/iterations:1/repeats:5/manual_time"
+ceiling = counter(physics, "realtime_factor")
+ticks = counter(physics, "ticks")
+simulated = counter(physics, "simulated")
+rows.append(("  its physics steps alone (torques replayed; no controller, recorders, set-up)",
+             ceiling, None, None, "x", ""))
+if ceiling and ticks and simulated and step:
+    with_ticks = simulated / (simulated / ceiling + ticks * 0.5 * step * 1e-6)
+    rows.append((f"  those plus {ticks:.0f} ticks at 0.5 mj_step each, nothing else", with_ticks,
+                 None, None, "x", ""))
 for threads, where in ((1, ""), (2, ", all cores")):
     value = micros(f"BM_DeriveModel/k:5/threads:{threads}")
     rows.append((f"deriving k = 5, {threads} thread{'s' if threads > 1 else ''}{where}",
@@ -114,6 +126,10 @@ print("| ratio | value | goal | met |")
 print("| --- | --- | --- | --- |")
 summary = {}
 for name, value, op, goal, unit, detail in rows:
+    if op is None:  # a bound beside the goal above it, not a goal of its own
+        if value is not None:
+            print(f"| {name} | {value:.3g}{unit}{detail} | (ceiling) | - |")
+        continue
     if value is None:
         print(f"| {name} | - | {op} {goal:g}{unit} | not run |")
         continue
