@@ -4,7 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "allocation_count.h"
+#include "../tests/allocation_count.h"
 #include "shoulder_push.h"
 
 namespace hbal {
@@ -18,9 +18,10 @@ int Passes(const std::string& solver) { return solver == "ipopt" ? 1 : 10; }
 void BM_ControllerTick(benchmark::State& state, const std::string& solver) {
   BenchController bench = MakeBenchController(solver);
   PushReplay replay(bench);
+  ControlStep step;
   const long allocations = AllocationCount();
   for (auto _ : state) {
-    ControlStep step = bench.controller->Step(replay.Next());
+    bench.controller->Step(replay.Next(), /*forwarded=*/false, &step);
     benchmark::DoNotOptimize(step.tau.data());
   }
   state.counters["failed_solves"] = bench.controller->failed_solves();
@@ -29,22 +30,28 @@ void BM_ControllerTick(benchmark::State& state, const std::string& solver) {
       static_cast<double>(AllocationCount() - allocations) / state.iterations();
 }
 // the same states through mj_step1 (what mj_step computes first), and then, with share, the
-// tick reading its dynamics from that data as a loop sharing its kinematics would run it: the
-// tick's own cost is the difference of the two (tools/bench.sh; pausing the timer around
-// mj_step1 costs microseconds of its own on this guest)
+// tick reading its dynamics from that data as the run loop runs it (src/scenario/simulation.cc:
+// into a ControlStep it keeps): the tick's own cost is the difference of the two
+// (tools/bench.sh; pausing the timer around mj_step1 costs microseconds of its own on this
+// guest)
 void BM_MjStep1Then(benchmark::State& state, bool tick) {
   BenchController bench = MakeBenchController("active_set");
   PushReplay replay(bench);
   const mjModel* m = bench.robot.model();
+  ControlStep step;
+  const long allocations = AllocationCount();
   for (auto _ : state) {
     mjData* d = replay.Next();
     mj_step1(m, d);
     if (tick) {
-      ControlStep step = bench.controller->Step(d, true);
+      bench.controller->Step(d, /*forwarded=*/true, &step);
       benchmark::DoNotOptimize(step.tau.data());
     }
   }
   state.counters["failed_solves"] = bench.controller->failed_solves();
+  // heap allocations per step (mj_step1 makes none: mujoco's own stack)
+  state.counters["allocations"] =
+      static_cast<double>(AllocationCount() - allocations) / state.iterations();
 }
 BENCHMARK_CAPTURE(BM_MjStep1Then, nothing, false)
     ->Iterations(300 * Passes("active_set"))

@@ -3,7 +3,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "allocation_count.h"
+#include "../tests/allocation_count.h"
 
 #include "model/constrained_dynamics.h"
 #include "model/robot.h"

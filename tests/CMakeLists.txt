@@ -14,6 +14,8 @@ foreach(source ${test_sources})
                              HBAL_TEST_TMP_DIR="${CMAKE_BINARY_DIR}/test_tmp")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+# counts the heap allocations of its process (malloc, calloc, realloc replaced)
+target_sources(balance_controller_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/allocation_count.cc)
 
 # the command line: outputs and one-line errors
 foreach(script info bad_input derive run safe_runs study readme test_robots own_robot)

@@ -23,6 +23,7 @@ struct ActiveSetQpSolver::Workspace {
   DualMethod dual;            // on the inequalities of that qp
   std::vector<int> warm_ids;  // active_set() of the solve before
   std::vector<int> warm_rows;  // their rows in this qp's C
+  Eigen::VectorXd hessian_product, row_product;  // H x; A_eq x or A_in x
 };
 
 ActiveSetQpSolver::ActiveSetQpSolver(ActiveSetQpOptions options)
@@ -31,6 +32,18 @@ ActiveSetQpSolver::ActiveSetQpSolver(ActiveSetQpOptions options)
 ActiveSetQpSolver::~ActiveSetQpSolver() = default;
 
 QpSolution ActiveSetQpSolver::Solve(const QuadraticProgram& qp) {
+  QpSolution solution;
+  SolveInto(qp, &solution);
+  return solution;
+}
+
+void ActiveSetQpSolver::ClearMultipliers() {
+  inequality_multipliers_.resize(0);
+  lower_multipliers_.resize(0);
+  upper_multipliers_.resize(0);
+}
+
+void ActiveSetQpSolver::SolveInto(const QuadraticProgram& qp, QpSolution* out) {
   ValidateQuadraticProgram(qp);
   NullSpaceQp& problem = work_->problem;
   DualMethod& dual = work_->dual;
@@ -39,29 +52,39 @@ QpSolution ActiveSetQpSolver::Solve(const QuadraticProgram& qp) {
   const bool warm = options_.warm_start && previous_variables_ == n &&
                     previous_equalities_ == qp.A_eq.rows() &&
                     previous_inequalities_ == qp.A_in.rows();
+  // room for every row the problem has, so that no later active set grows them
+  const std::size_t rows = qp.A_in.rows() + 2 * static_cast<std::size_t>(n);
+  warm_ids.reserve(rows);
+  work_->warm_rows.reserve(rows);
+  active_set_.reserve(rows);
   warm_ids.assign(active_set_.begin(), active_set_.end());
   previous_variables_ = previous_equalities_ = previous_inequalities_ = -1;
   active_set_.clear();
-  inequality_multipliers_.resize(0);
-  lower_multipliers_.resize(0);
-  upper_multipliers_.resize(0);
-
-  QpSolution solution;
+  // the multipliers are cleared on every way out but kSolved, which sets them in place
+  QpSolution& solution = *out;
+  solution.status = QpStatus::kFailed;
+  solution.objective = 0;
+  solution.iterations = 0;
   for (int i = 0; i < n; ++i) {
     if (qp.lower[i] > qp.upper[i] || qp.lower[i] == kInf || qp.upper[i] == -kInf) {
+      ClearMultipliers();
       solution.status = QpStatus::kInfeasible;
-      return solution;
+      return;
     }
   }
   const double tolerance = options_.feasibility_tolerance * (1 + qp.RightHandSideScale());
   if (!problem.Eliminate(qp, tolerance)) {
+    ClearMultipliers();
     solution.status = QpStatus::kInfeasible;
-    return solution;
+    return;
   }
   problem.Reduce(qp);
 
   // the reduced hessian must be positive definite, with no pivot lost to rounding
-  if (!problem.Condense()) return solution;
+  if (!problem.Condense()) {
+    ClearMultipliers();
+    return;
+  }
   // a warm start whose rows are still the active set ends here, with no dual step
   std::vector<int>& warm_rows = work_->warm_rows;
   warm_rows.clear();
@@ -80,15 +103,22 @@ QpSolution ActiveSetQpSolver::Solve(const QuadraticProgram& qp) {
     const DualMethod::Result result = dual.Run(problem.row_weights(), 0.5 * tolerance,
                                                options_.max_iterations, &solution.iterations);
     if (result == DualMethod::Result::kInfeasible) {
+      ClearMultipliers();
       solution.status = QpStatus::kInfeasible;
-      return solution;
+      return;
     }
-    if (result != DualMethod::Result::kOptimal) return solution;
+    if (result != DualMethod::Result::kOptimal) {
+      ClearMultipliers();
+      return;
+    }
   }
 
   problem.Expand(dual.z(), &solution.x);
-  solution.objective = qp.Objective(solution.x);
-  if (!solution.x.allFinite() || !(qp.Violation(solution.x) <= tolerance)) return solution;
+  solution.objective = qp.Objective(solution.x, &work_->hessian_product);
+  if (!solution.x.allFinite() || !(qp.Violation(solution.x, &work_->row_product) <= tolerance)) {
+    ClearMultipliers();
+    return;
+  }
   solution.status = QpStatus::kSolved;
 
   const int m_in = static_cast<int>(qp.A_in.rows());
@@ -110,7 +140,6 @@ QpSolution ActiveSetQpSolver::Solve(const QuadraticProgram& qp) {
   previous_variables_ = n;
   previous_equalities_ = qp.A_eq.rows();
   previous_inequalities_ = m_in;
-  return solution;
 }
 
 }  // namespace hbal

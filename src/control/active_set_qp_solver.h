@@ -79,6 +79,9 @@ class ActiveSetQpSolver : public QpSolver {
 
   std::string name() const override { return "active_set"; }
   QpSolution Solve(const QuadraticProgram& qp) override;
+  // no heap allocation once the problem's sizes have been seen (the same sizes, the same
+  // active-set size or smaller)
+  void SolveInto(const QuadraticProgram& qp, QpSolution* solution) override;
 
   const ActiveSetQpOptions& options() const { return options_; }
 
@@ -94,6 +97,7 @@ class ActiveSetQpSolver : public QpSolver {
 
  private:
   struct Workspace;  // the buffers of a solve, kept out of this header
+  void ClearMultipliers();  // empty, as after a solve that is not kSolved
 
   ActiveSetQpOptions options_;
   std::unique_ptr<Workspace> work_;

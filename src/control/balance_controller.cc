@@ -92,13 +92,19 @@ void BalanceController::Reset(const mjData* measured) {
 }
 
 ControlStep BalanceController::Step(const mjData* measured, bool forwarded) {
-  auto start = std::chrono::steady_clock::now();
-  Eigen::Map<const Eigen::VectorXd> qpos(measured->qpos, m_->nq);
-  Eigen::Map<const Eigen::VectorXd> qvel(measured->qvel, m_->nv);
   ControlStep step;
-  step.y = model_.ReducedCoordinates(m_, qpos);  // eq. (16)
+  Step(measured, forwarded, &step);
+  return step;
+}
+
+void BalanceController::Step(const mjData* measured, bool forwarded, ControlStep* out) {
+  auto start = std::chrono::steady_clock::now();
+  ControlStep& step = *out;
+  Eigen::Map<const Eigen::VectorXd> qvel(measured->qvel, m_->nv);
+  model_.ReducedCoordinates(m_, measured->qpos, &pose_offset_, &step.y);  // eq. (16)
   step.x_hat = observer_.Correct(step.y);
-  step.u_star = -lqr_.K * step.x_hat;
+  step.u_star.noalias() = -lqr_.K * step.x_hat;
+  step.mpc_fallback = false;
   if (mpc_) {
     const MpcStep planned = mpc_->Solve(step.x_hat);
     step.u_star = planned.u;
@@ -106,31 +112,36 @@ ControlStep BalanceController::Step(const mjData* measured, bool forwarded) {
   }
 
   // eq. (31) with θ̇_ref = θ̈_ref = 0
-  Eigen::VectorXd qacc_star =
-      parameters_.kp * PoseDifference(m_, qpos, reference_) - parameters_.kd * qvel;
+  TorqueProblemTerms& terms = terms_;
+  PoseDifference(m_, measured->qpos, reference_.data(), &pose_offset_);
+  terms.qacc_star = parameters_.kp * pose_offset_ - parameters_.kd * qvel;
+  terms.u_star = step.u_star;
+  terms.w_c = w_c_;
+  terms.contact_points = contact_points_;
 
   // the kinematics and dynamics at (θ, θ̇): the measured data's own, or redone on scratch_
   const mjData* at_state = measured;
-  ConstrainedDynamics dyn;
   if (forwarded) {
-    dyn = EquationOfMotionFromData(m_, measured, contact_bodies_);
+    EquationOfMotionFromData(m_, measured, contact_bodies_, &dynamics_);
   } else {
-    dyn = ComputeConstrainedDynamics(m_, scratch_.get(), qpos, qvel, contact_bodies_,
-                                     DynamicsTerms::kEquationOfMotion);
+    Eigen::Map<const Eigen::VectorXd> qpos(measured->qpos, m_->nq);
+    ComputeConstrainedDynamics(m_, scratch_.get(), qpos, qvel, contact_bodies_,
+                               DynamicsTerms::kEquationOfMotion, &dynamics_);
     at_state = scratch_.get();
   }
+  terms.dynamics = &dynamics_;
   UpdateContactSurfaces(m_, at_state, &surfaces_);
   // the contact points' jacobians from their bodies', the first rows of J_C
-  Eigen::MatrixXd corner_jacobian =
-      ContactPointJacobian(m_, at_state, surfaces_, contact_bodies_, dyn.Jc);
-  TorqueProblemTerms terms{&dyn, std::move(corner_jacobian), step.u_star, qacc_star, w_c_,
-                           contact_points_};
+  ContactPointJacobian(m_, at_state, surfaces_, contact_bodies_, dynamics_.Jc,
+                       &terms.corner_jacobian);
   auto qp_start = std::chrono::steady_clock::now();
-  TorqueSolution solution = optimizer_.Solve(terms);
+  TorqueSolution& solution = solution_;
+  optimizer_.Solve(terms, &solution);
   step.qp_us = MicrosecondsSince(qp_start);
   step.status = solution.status;
-  step.expected_fz = Eigen::VectorXd::Constant(surfaces_.size(), std::nan(""));
-  step.expected_cop = Eigen::MatrixX2d::Constant(surfaces_.size(), 2, std::nan(""));
+  step.expected_fz.setConstant(surfaces_.size(), std::nan(""));
+  step.expected_cop.setConstant(surfaces_.size(), 2, std::nan(""));
+  if (solution.status != QpStatus::kSolved) step.corner_forces.resize(0);
   if (solution.status == QpStatus::kSolved) {
     last_tau_ = solution.tau;
     step.corner_forces = solution.corner_forces;
@@ -151,10 +162,10 @@ ControlStep BalanceController::Step(const mjData* measured, bool forwarded) {
   }
   step.tau = last_tau_;
   // the observer advances with the input actually applied, u = ÛᵀSᵀ(τ − τ₀) (eq. 18)
-  step.u_applied = model_.ReducedInput(step.tau - model_.tau0);
+  tau_offset_ = step.tau - model_.tau0;
+  step.u_applied.noalias() = model_.input_map * tau_offset_;
   observer_.Predict(step.u_applied);
   step.total_us = MicrosecondsSince(start);
-  return step;
 }
 
 }  // namespace hbal

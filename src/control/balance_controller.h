@@ -17,6 +17,7 @@
 #include "control/observer.h"
 #include "control/qp.h"
 #include "control/torque_optimization.h"
+#include "model/constrained_dynamics.h"
 #include "model/contact_surface.h"
 #include "model/robot.h"
 #include "reduction/reduced_model.h"
@@ -57,6 +58,11 @@ class BalanceController {
   // torques to round-off (mj_fwdPosition renormalises the base quaternion in qpos after its
   // kinematics, so these are an ulp from qpos's own at times)
   ControlStep Step(const mjData* measured, bool forwarded = false);
+  // the same into step, reusing its storage and the controller's own (what the run loop calls):
+  // with the lqr and the active-set backend, no heap allocation once the first tick has set the
+  // sizes (but for the rows of a robot's joint couplings; the benchmarks' allocations counter,
+  // tests/control/balance_controller_test.cc)
+  void Step(const mjData* measured, bool forwarded, ControlStep* step);
 
   // the stepping ramp changes the contact weights; default W_c for each contact
   void set_contact_weights(const Eigen::VectorXd& w_c) { w_c_ = w_c; }
@@ -93,6 +99,13 @@ class BalanceController {
   Eigen::VectorXd reference_;
   Eigen::VectorXd last_tau_;
   int failed_solves_ = 0;
+  // the tick's buffers: θ ⊖ θ₀ (then θ_ref ⊖ θ), the dynamics, the qp's terms and solution,
+  // τ − τ₀
+  Eigen::VectorXd pose_offset_;
+  ConstrainedDynamics dynamics_;
+  TorqueProblemTerms terms_{};
+  TorqueSolution solution_;
+  Eigen::VectorXd tau_offset_;
   std::unique_ptr<LinearMpc> mpc_;
 };
 

@@ -144,7 +144,10 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   // + (0, B̃h_a − ū + U_w t₂)
   u_f_.noalias() = rotated_.leftCols(k).transpose() * f_map_;
   u_f_.leftCols(nf).noalias() -= b_scaled_ * j_actuated_.transpose();
-  u_f_.col(nf).noalias() += b_scaled_ * dyn.h(actuated_row_);
+  // h_a entry by entry (an indexed view would copy actuated_row_); Expand uses it too
+  h_actuated_.resize(nu);
+  for (int i = 0; i < nu; ++i) h_actuated_[i] = dyn.h[actuated_row_[i]];
+  u_f_.col(nf).noalias() += b_scaled_ * h_actuated_;
   u_f_.col(nf) -= terms.u_star;
   u_f_.col(nf).noalias() -= input_map * tau0;
   u_f_.col(nf) += gram_k_.col(k).head(k);
@@ -165,7 +168,8 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   h_.noalias() += v_.transpose() * v_;
   Eigen::MatrixXd& h = qp_.H;
   h = h_.topLeftCorner(nf, nf);
-  h.diagonal().head(nc) += PointForceWeights(terms);
+  PointForceWeights(terms, &point_weights_);
+  h.diagonal().head(nc) += point_weights_;
   h.triangularView<Eigen::StrictlyUpper>() = h.transpose();
   qp_.g = h_.row(nf).head(nf).transpose();
 
@@ -187,9 +191,8 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   return true;
 }
 
-void CondensedTorqueQp::Expand(const TorqueProblemTerms& terms, const Eigen::VectorXd& f,
-                               Eigen::VectorXd* qacc, Eigen::VectorXd* tau) {
-  const ConstrainedDynamics& dyn = *terms.dynamics;
+void CondensedTorqueQp::Expand(const Eigen::VectorXd& f, Eigen::VectorXd* qacc,
+                               Eigen::VectorXd* tau) {
   const int k = static_cast<int>(kt_.cols()) - 1;
   const auto l = gram_llt_.matrixL();
   // v = θ̈* − KᵀN s / W_a, θ̈ = Q₁ζ₁ + (I − Q₁Q₁ᵀ)v = v + Q₁(ζ₁ − Q₁ᵀv), ζ₁ = ζ₁₀ + F f
@@ -197,8 +200,9 @@ void CondensedTorqueQp::Expand(const TorqueProblemTerms& terms, const Eigen::Vec
   scratch_ = u_f_.col(nf);
   scratch_.noalias() += u_f_.leftCols(nf) * f;
   n_llt_.solveInPlace(scratch_);  // N s
+  scratch_ /= w_a_;
   *qacc = kt_.col(k);
-  qacc->noalias() -= kt_.leftCols(k) * (scratch_ / w_a_);
+  qacc->noalias() -= kt_.leftCols(k) * scratch_;
   zeta_.noalias() = at_.transpose() * *qacc;
   l.solveInPlace(zeta_);
   zeta_ = zeta10_ - zeta_;
@@ -206,7 +210,7 @@ void CondensedTorqueQp::Expand(const TorqueProblemTerms& terms, const Eigen::Vec
   l.transpose().solveInPlace(zeta_);
   qacc->noalias() += at_ * zeta_;
   tau->noalias() = m_actuated_.transpose() * *qacc;
-  *tau += dyn.h(actuated_row_);
+  *tau += h_actuated_;
   tau->noalias() -= j_actuated_.transpose() * f;
   *tau = tau->cwiseQuotient(gear_);
 }

@@ -32,9 +32,9 @@ class CondensedTorqueQp {
   bool Formulate(const TorqueProblemTerms& terms, const Eigen::MatrixXd& input_map,
                  const Eigen::VectorXd& tau0, const TorqueWeights& weights);
   const QuadraticProgram& qp() const { return qp_; }
-  // θ̈ and τ of the full problem's minimiser with point forces f, after a true Formulate
-  void Expand(const TorqueProblemTerms& terms, const Eigen::VectorXd& f, Eigen::VectorXd* qacc,
-              Eigen::VectorXd* tau);
+  // θ̈ and τ of the full problem's minimiser with point forces f, after a true Formulate (of
+  // whose terms it keeps what it needs)
+  void Expand(const Eigen::VectorXd& f, Eigen::VectorXd* qacc, Eigen::VectorXd* tau);
 
  private:
   // the row of Sᵀ each actuator drives (gear_ its entry) and the rows none drives
@@ -61,6 +61,7 @@ class CondensedTorqueQp {
   Eigen::MatrixXd h_;                      // H and gᵀ below it (lower triangle)
   Eigen::LLT<Eigen::MatrixXd> n_llt_;
   Eigen::VectorXd scratch_, zeta_;
+  Eigen::VectorXd h_actuated_, point_weights_;  // h_a; W_c per point force
   double w_a_ = 1;
   int corners_ = -1;
   int unknowns_ = -1;                      // f's and λ's count the constraints were built for

@@ -53,15 +53,20 @@ bool DualMethod::SolveOnRows(const MatrixXd& L, const VectorXd& a, const RowMatr
   const auto l = L.triangularView<Eigen::Lower>();
   // G z + a = C_Aᵀu and C_A z = d_A: with Y = L⁻¹C_Aᵀ and b = L⁻¹a, YᵀY u = d_A + Yᵀb and
   // z = L⁻ᵀ(Y u − b)
-  y_.resize(n, q);
-  for (int k = 0; k < q; ++k) y_.col(k) = C->row(rows[k]).transpose();
-  l.solveInPlace(y_);
+  // Y, its gram and u in the leading columns of n-wide buffers: the same storage whatever q
+  // is, no allocation from one tick to the next
+  if (y_.rows() != n || y_.cols() != n) y_.resize(n, n);
+  if (gram_.rows() != n || gram_.cols() != n) gram_.resize(n, n);
+  rows_u_.resize(n);
+  auto y = y_.leftCols(q);
+  auto r = rows_u_.head(q);
+  for (int k = 0; k < q; ++k) y.col(k) = C->row(rows[k]).transpose();
+  l.solveInPlace(y);
   w_ = a;
   l.solveInPlace(w_);
-  gram_.noalias() = y_.transpose() * y_;
-  r_.resize(q);
-  for (int k = 0; k < q; ++k) r_[k] = (*d)[rows[k]];
-  r_.noalias() += y_.transpose() * w_;
+  gram_.topLeftCorner(q, q).noalias() = y.transpose() * y;
+  for (int k = 0; k < q; ++k) r[k] = (*d)[rows[k]];
+  r.noalias() += y.transpose() * w_;
   // independent rows: each keeps more than kDependent of its norm outside the rows before it
   // (a cholesky pivot of YᵀY is that distance), as Force asks
   for (int j = 0; j < q; ++j) {
@@ -75,13 +80,13 @@ bool DualMethod::SolveOnRows(const MatrixXd& L, const VectorXd& a, const RowMatr
     }
   }
   const auto g = gram_.topLeftCorner(q, q).triangularView<Eigen::Lower>();
-  g.solveInPlace(r_);
-  g.transpose().solveInPlace(r_);  // u
+  g.solveInPlace(r);
+  g.transpose().solveInPlace(r);  // u
   for (int k = 0; k < q; ++k) {
-    if (!(r_[k] >= 0)) return false;
+    if (!(r[k] >= 0)) return false;
   }
   step_ = -w_;
-  step_.noalias() += y_ * r_;
+  step_.noalias() += y * r;
   l.transpose().solveInPlace(step_);  // z
   s_.noalias() = *C * step_;
   s_ -= *d;
@@ -97,7 +102,7 @@ bool DualMethod::SolveOnRows(const MatrixXd& L, const VectorXd& a, const RowMatr
   q_ = q;
   z_ = step_;
   u_.resize(n);
-  u_.head(q) = r_;
+  u_.head(q) = r;
   active_.assign(n, -1);
   std::copy(rows.begin(), rows.end(), active_.begin());
   return true;

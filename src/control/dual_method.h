@@ -50,7 +50,8 @@ class DualMethod {
   const Eigen::VectorXd* d_ = nullptr;
   int n_ = 0, q_ = 0;
   Eigen::MatrixXd J_, R_;
-  Eigen::MatrixXd y_, gram_;  // SolveOnRows: L⁻¹C_Aᵀ and its gram
+  Eigen::MatrixXd y_, gram_;  // SolveOnRows: L⁻¹C_Aᵀ and its gram (leading q columns of n)
+  Eigen::VectorXd rows_u_;    // SolveOnRows: its rows' multipliers (leading q of n)
   Eigen::VectorXd z_, u_, w_, r_, step_, s_;
   std::vector<int> active_;
   std::vector<char> is_active_;

@@ -388,11 +388,12 @@ bool NullSpaceQp::MinimiseUntouched() {
 void NullSpaceQp::Expand(const VectorXd& z_touched, VectorXd* x) {
   // z_U = −L_U⁻ᵀ(L_U⁻¹a_U + K z_T), the minimiser over U given z_T
   z_full_.resize(free_);
-  z_full_(touched_) = z_touched;
+  // entry by entry: an indexed view would copy the index vector
+  for (size_t j = 0; j < touched_.size(); ++j) z_full_[touched_[j]] = z_touched[j];
   if (!untouched_.empty()) {
     if (!touched_.empty()) k_a_.noalias() += coupling_ * z_touched;
     l_untouched_.triangularView<Eigen::Lower>().transpose().solveInPlace(k_a_);
-    z_full_(untouched_) = -k_a_;
+    for (size_t j = 0; j < untouched_.size(); ++j) z_full_[untouched_[j]] = -k_a_[j];
   }
   ExpandReduced(z_full_, x);
 }

@@ -61,11 +61,18 @@ void Observer::Reset(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) {
   x_hat_ = x_bar_;
 }
 
+// x̂ = x̄ + L (y − C x̄) and x̄⁺ = Ad x̂ + Bd u in the operations eigen does for them as written
+// (the first term assigned, the product added), without its temporaries' allocations
 const Eigen::VectorXd& Observer::Correct(const Eigen::VectorXd& y) {
-  x_hat_ = x_bar_ + gain_ * (y - x_bar_.head(k_));
+  innovation_ = y - x_bar_.head(k_);
+  x_hat_ = x_bar_;
+  x_hat_.noalias() += gain_ * innovation_;
   return x_hat_;
 }
 
-void Observer::Predict(const Eigen::VectorXd& u) { x_bar_ = model_.Ad * x_hat_ + model_.Bd * u; }
+void Observer::Predict(const Eigen::VectorXd& u) {
+  x_bar_.noalias() = model_.Ad * x_hat_;
+  x_bar_.noalias() += model_.Bd * u;
+}
 
 }  // namespace hbal

@@ -46,6 +46,7 @@ class Observer {
   DiscreteModel model_;
   Eigen::MatrixXd predictor_gain_, gain_;
   Eigen::VectorXd x_bar_, x_hat_;
+  Eigen::VectorXd innovation_;  // y − C x̄
 };
 
 }  // namespace hbal

@@ -9,9 +9,25 @@
 namespace hbal {
 
 double QuadraticProgram::Violation(const Eigen::VectorXd& x) const {
+  Eigen::VectorXd product;
+  return Violation(x, &product);
+}
+
+double QuadraticProgram::Objective(const Eigen::VectorXd& x, Eigen::VectorXd* product) const {
+  product->noalias() = H * x;
+  return 0.5 * x.dot(*product) + g.dot(x);
+}
+
+double QuadraticProgram::Violation(const Eigen::VectorXd& x, Eigen::VectorXd* product) const {
   double worst = 0;
-  if (A_eq.rows() > 0) worst = std::max(worst, (A_eq * x - b_eq).cwiseAbs().maxCoeff());
-  if (A_in.rows() > 0) worst = std::max(worst, (b_in - A_in * x).cwiseMax(0.0).maxCoeff());
+  if (A_eq.rows() > 0) {
+    product->noalias() = A_eq * x;
+    worst = std::max(worst, (*product - b_eq).cwiseAbs().maxCoeff());
+  }
+  if (A_in.rows() > 0) {
+    product->noalias() = A_in * x;
+    worst = std::max(worst, (b_in - *product).cwiseMax(0.0).maxCoeff());
+  }
   if (lower.size() > 0) worst = std::max(worst, (lower - x).cwiseMax(0.0).maxCoeff());
   if (upper.size() > 0) worst = std::max(worst, (x - upper).cwiseMax(0.0).maxCoeff());
   return worst;

@@ -23,6 +23,9 @@ struct QuadraticProgram {
   double Objective(const Eigen::VectorXd& x) const { return 0.5 * x.dot(H * x) + g.dot(x); }
   // largest violation of any constraint at x (0 when feasible)
   double Violation(const Eigen::VectorXd& x) const;
+  // the same numbers, the products with x in a buffer of the caller's (no allocation once sized)
+  double Objective(const Eigen::VectorXd& x, Eigen::VectorXd* product) const;
+  double Violation(const Eigen::VectorXd& x, Eigen::VectorXd* product) const;
   // largest |entry| of the right-hand sides and finite bounds: the scale of rounding in A x − b
   double RightHandSideScale() const;
 };
@@ -43,6 +46,11 @@ class QpSolver {
   virtual std::string name() const = 0;
   // never returns kSolved with an x that violates a constraint by more than its tolerance
   virtual QpSolution Solve(const QuadraticProgram& qp) = 0;
+  // the same into solution; a backend that keeps its buffers reuses solution's storage
+  // (the active-set one allocates nothing once the sizes are set)
+  virtual void SolveInto(const QuadraticProgram& qp, QpSolution* solution) {
+    *solution = Solve(qp);
+  }
 };
 
 // throws Error when the sizes disagree or an entry is NaN

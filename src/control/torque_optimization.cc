@@ -8,14 +8,14 @@ namespace hbal {
 namespace {
 
 // eq. (29) at x = (θ̈, τ, f): the objective of Formulate's qp, without forming it
+// (input_tau0 = ÛᵀSᵀτ₀; u and w_c are buffers, w_c holding PointForceWeights(terms))
 double FullObjective(const TorqueWeights& w, const Eigen::MatrixXd& input_map,
-                     const Eigen::VectorXd& tau0, const TorqueProblemTerms& terms,
-                     const TorqueSolution& s) {
-  const Eigen::VectorXd u = input_map * s.tau;
+                     const Eigen::VectorXd& input_tau0, const TorqueProblemTerms& terms,
+                     const TorqueSolution& s, const Eigen::VectorXd& w_c, Eigen::VectorXd* u) {
+  u->noalias() = input_map * s.tau;
   double value = 0.5 * w.w_a * s.qacc.squaredNorm() - w.w_a * terms.qacc_star.dot(s.qacc) +
-                 0.5 * w.w_u * u.squaredNorm() - w.w_u * u.dot(terms.u_star + input_map * tau0) +
+                 0.5 * w.w_u * u->squaredNorm() - w.w_u * u->dot(terms.u_star + input_tau0) +
                  0.5 * w.w_tau * s.tau.squaredNorm();
-  const Eigen::VectorXd w_c = PointForceWeights(terms);
   for (int i = 0; i < s.corner_forces.size(); ++i) {
     value += 0.5 * w_c[i] * s.corner_forces[i] * s.corner_forces[i];
   }
@@ -25,6 +25,12 @@ double FullObjective(const TorqueWeights& w, const Eigen::MatrixXd& input_map,
 }  // namespace
 
 Eigen::VectorXd PointForceWeights(const TorqueProblemTerms& terms) {
+  Eigen::VectorXd weights;
+  PointForceWeights(terms, &weights);
+  return weights;
+}
+
+void PointForceWeights(const TorqueProblemTerms& terms, Eigen::VectorXd* out) {
   const ConstrainedDynamics& dyn = *terms.dynamics;
   const int contacts = static_cast<int>(dyn.Jc.rows() - dyn.equality_rows) / 6;
   if (terms.w_c.size() != contacts) {
@@ -38,13 +44,13 @@ Eigen::VectorXd PointForceWeights(const TorqueProblemTerms& terms) {
   if (terms.corner_jacobian.rows() != 3 * points) {
     throw Error("torque optimisation: J_p needs 3 rows per contact point");
   }
-  Eigen::VectorXd weights(3 * points);
+  Eigen::VectorXd& weights = *out;
+  weights.resize(3 * points);
   int row = 0;
   for (int b = 0; b < contacts; ++b) {
     weights.segment(row, 3 * terms.contact_points[b]).setConstant(terms.w_c[b]);
     row += 3 * terms.contact_points[b];
   }
-  return weights;
 }
 
 Eigen::MatrixXd FrictionPyramidRows(int corners, double friction, int columns, int first) {
@@ -69,6 +75,7 @@ TorqueOptimizer::TorqueOptimizer(Eigen::MatrixXd input_map, Eigen::VectorXd tau0
       weights_(weights),
       solver_(std::move(solver)) {
   if (input_map_.cols() != tau0_.size()) throw Error("torque optimisation: ÛᵀSᵀ and τ₀ differ");
+  input_tau0_.noalias() = input_map_ * tau0_;
 }
 
 QuadraticProgram TorqueOptimizer::Formulate(const TorqueProblemTerms& terms) const {
@@ -119,32 +126,42 @@ QuadraticProgram TorqueOptimizer::Formulate(const TorqueProblemTerms& terms) con
 
 TorqueSolution TorqueOptimizer::Solve(const TorqueProblemTerms& terms) {
   TorqueSolution result;
+  Solve(terms, &result);
+  return result;
+}
+
+void TorqueOptimizer::Solve(const TorqueProblemTerms& terms, TorqueSolution* out) {
+  TorqueSolution& result = *out;
+  result.status = QpStatus::kFailed;
+  result.objective = 0;
   const int n = static_cast<int>(terms.dynamics->M.rows());
   const int nu = static_cast<int>(tau0_.size());
   const int nf = static_cast<int>(terms.corner_jacobian.rows());
   const int ne = terms.dynamics->equality_rows;
-  PointForceWeights(terms);  // checks the contact terms
+  PointForceWeights(terms, &point_weights_);  // checks the contact terms
   if (!condensed_.Formulate(terms, input_map_, tau0_, weights_)) {
     QuadraticProgram qp = Formulate(terms);
     QpSolution solution = solver_->Solve(qp);
     if (log_) log_->push_back({qp, solution, qp});
     result.status = solution.status;
-    if (solution.status != QpStatus::kSolved) return result;
+    if (solution.status != QpStatus::kSolved) return;
     result.qacc = solution.x.head(n);
     result.tau = solution.x.segment(n, nu);
     result.corner_forces = solution.x.segment(n + nu, nf);
     result.equality_forces = solution.x.tail(ne);
     result.objective = solution.objective;
-    return result;
+    return;
   }
   // the condensed qp's unknowns: (f, λ)
-  const QpSolution solution = solver_->Solve(condensed_.qp());
+  solver_->SolveInto(condensed_.qp(), &qp_solution_);
+  const QpSolution& solution = qp_solution_;
   result.status = solution.status;
   if (solution.status == QpStatus::kSolved) {
     result.corner_forces = solution.x.head(nf);
     result.equality_forces = solution.x.tail(ne);
-    condensed_.Expand(terms, solution.x, &result.qacc, &result.tau);
-    result.objective = FullObjective(weights_, input_map_, tau0_, terms, result);
+    condensed_.Expand(solution.x, &result.qacc, &result.tau);
+    result.objective = FullObjective(weights_, input_map_, input_tau0_, terms, result,
+                                     point_weights_, &reduced_input_);
   }
   if (log_) {
     QpSolution full = solution;
@@ -155,7 +172,6 @@ TorqueSolution TorqueOptimizer::Solve(const TorqueProblemTerms& terms) {
     }
     log_->push_back({Formulate(terms), full, condensed_.qp()});
   }
-  return result;
 }
 
 }  // namespace hbal

@@ -38,6 +38,7 @@ struct TorqueProblemTerms {
 // Error unless the terms have one weight and one point count per contact body and J_p's rows
 // match the counts
 Eigen::VectorXd PointForceWeights(const TorqueProblemTerms& terms);
+void PointForceWeights(const TorqueProblemTerms& terms, Eigen::VectorXd* weights);
 
 struct TorqueSolution {
   QpStatus status = QpStatus::kFailed;
@@ -76,6 +77,10 @@ class TorqueOptimizer {
   QuadraticProgram Formulate(const TorqueProblemTerms& terms) const;
   // solves the condensed qp over f (condensed_torque_qp.h) when it applies, else Formulate's
   TorqueSolution Solve(const TorqueProblemTerms& terms);
+  // the same into solution, reusing its storage and the optimizer's: with the condensed qp and
+  // the active-set backend no heap allocation once the sizes are set (but when logging). on
+  // failure only status is meaningful
+  void Solve(const TorqueProblemTerms& terms, TorqueSolution* solution);
   const QpSolver& solver() const { return *solver_; }
   // every later Solve appends its problem and solution here (nullptr: none)
   void set_log(std::vector<LoggedQp>* log) { log_ = log; }
@@ -85,7 +90,11 @@ class TorqueOptimizer {
   Eigen::VectorXd tau0_;
   TorqueWeights weights_;
   std::unique_ptr<QpSolver> solver_;
+  Eigen::VectorXd input_tau0_;  // ÛᵀSᵀτ₀
   CondensedTorqueQp condensed_;
+  // Solve's buffers: the point forces' weights, ÛᵀSᵀτ of the objective, the backend's solution
+  Eigen::VectorXd point_weights_, reduced_input_;
+  QpSolution qp_solution_;
   std::vector<LoggedQp>* log_ = nullptr;
 };
 

@@ -18,11 +18,14 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 // accelerations at θ̈ = 0 without gravity, the recursion of mj_rne, cacc = cacc_parent +
 // Σ cdof_dot θ̇, moved from the com frame to each body's origin as mj_objectAcceleration does
 // (the classical acceleration: plus ω × v), translational rows first
-Eigen::VectorXd ContactJacobianRate(const mjModel* m, const mjData* d,
-                                    const std::vector<int>& contact_bodies) {
-  Eigen::VectorXd rate(6 * contact_bodies.size());
-  if (contact_bodies.empty()) return rate;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> cacc(6, m->nbody);
+void ContactJacobianRate(const mjModel* m, const mjData* d, const std::vector<int>& contact_bodies,
+                         Eigen::VectorXd* out) {
+  Eigen::VectorXd& rate = *out;
+  rate.resize(6 * contact_bodies.size());
+  if (contact_bodies.empty()) return;
+  // the bodies' accelerations, kept per thread: no allocation once sized
+  thread_local Eigen::Matrix<double, 6, Eigen::Dynamic> cacc;
+  cacc.resize(6, m->nbody);
   cacc.col(0).setZero();
   for (int b = 1; b < m->nbody; ++b) {
     cacc.col(b) = cacc.col(m->body_parentid[b]);
@@ -44,7 +47,6 @@ Eigen::VectorXd ContactJacobianRate(const mjModel* m, const mjData* d,
     rate.segment<3>(6 * i) = cacc.col(b).tail<3>() + alpha.cross(offset) + omega.cross(velocity);
     rate.segment<3>(6 * i + 3) = alpha;
   }
-  return rate;
 }
 
 // M⁻¹'s lower triangle from mujoco's factor M = Lᵀ D L (qLD after mj_factorM: D_k at
@@ -109,21 +111,30 @@ void AppendEqualityRows(const mjModel* m, const Eigen::VectorXd& qpos,
 
 Eigen::MatrixXd ContactJacobian(const mjModel* m, const mjData* d,
                                 const std::vector<int>& contact_bodies) {
+  Eigen::MatrixXd jac;
+  ContactJacobian(m, d, contact_bodies, &jac);
+  return jac;
+}
+
+void ContactJacobian(const mjModel* m, const mjData* d, const std::vector<int>& contact_bodies,
+                     Eigen::MatrixXd* jac) {
   const int nv = m->nv;
-  Eigen::MatrixXd jac(6 * contact_bodies.size(), nv);
-  RowMatrix jacp(3, nv), jacr(3, nv);
+  jac->resize(6 * contact_bodies.size(), nv);
+  // mj_jacBody's row-major outputs, kept per thread: no allocation once sized
+  thread_local RowMatrix jacp, jacr;
+  jacp.resize(3, nv);
+  jacr.resize(3, nv);
   for (size_t i = 0; i < contact_bodies.size(); ++i) {
     mj_jacBody(m, d, jacp.data(), jacr.data(), contact_bodies[i]);
-    jac.middleRows(6 * i, 3) = jacp;
-    jac.middleRows(6 * i + 3, 3) = jacr;
+    jac->middleRows(6 * i, 3) = jacp;
+    jac->middleRows(6 * i + 3, 3) = jacr;
   }
-  return jac;
 }
 
 namespace {
 
-void CheckState(const mjModel* m, const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel,
-                const std::vector<int>& contact_bodies) {
+void CheckState(const mjModel* m, Eigen::Ref<const Eigen::VectorXd> qpos,
+                Eigen::Ref<const Eigen::VectorXd> qvel, const std::vector<int>& contact_bodies) {
   if (qpos.size() != m->nq || qvel.size() != m->nv) {
     throw Error("dynamics: qpos has " + std::to_string(qpos.size()) + " numbers (nq " +
                 std::to_string(m->nq) + "), qvel " + std::to_string(qvel.size()) + " (nv " +
@@ -138,12 +149,20 @@ void CheckState(const mjModel* m, const Eigen::VectorXd& qpos, const Eigen::Vect
 
 // eqs. (4)-(6) from d, whose stages are done at (qpos, qvel): M, h, Sᵀ, J_C, J̇_C θ̇ (the rates
 // and h only when all)
-void ReadEquationOfMotion(const mjModel* m, const mjData* d, const Eigen::VectorXd& qpos,
-                          const Eigen::VectorXd& qvel, const std::vector<int>& contact_bodies,
-                          bool all, ConstrainedDynamics* out) {
+void ReadEquationOfMotion(const mjModel* m, const mjData* d, Eigen::Ref<const Eigen::VectorXd> qpos,
+                          Eigen::Ref<const Eigen::VectorXd> qvel,
+                          const std::vector<int>& contact_bodies, bool all,
+                          ConstrainedDynamics* out) {
+  // every term assigned into out's own storage: no allocation when it has the sizes already
   ConstrainedDynamics& dyn = *out;
   const int nv = m->nv, nu = m->nu;
   // eq. (4): M θ̈ + h = Sᵀ τ + J_Cᵀ f_C (Φ alone does not need M dense)
+  if (!all) {  // Φ alone: what it does not need left empty, as in a fresh ConstrainedDynamics
+    dyn.M.resize(0, 0);
+    dyn.h.resize(0);
+    dyn.Jcdot_qvel.resize(0);
+    dyn.phi.resize(0);
+  }
   if (all) DenseInertia(m, d, &dyn.M);
   if (all) {
     dyn.h = Eigen::Map<const Eigen::VectorXd>(d->qfrc_bias, nv) -
@@ -151,21 +170,32 @@ void ReadEquationOfMotion(const mjModel* m, const mjData* d, const Eigen::Vector
   }
   // eq. (5): generalized force = actuator_momentᵀ · actuator force
   dyn.St = Eigen::Map<const RowMatrix>(d->actuator_moment, nu, nv).transpose();
-  dyn.Jc = ContactJacobian(m, d, contact_bodies);
-  if (all) dyn.Jcdot_qvel = ContactJacobianRate(m, d, contact_bodies);
+  ContactJacobian(m, d, contact_bodies, &dyn.Jc);
+  if (all) ContactJacobianRate(m, d, contact_bodies, &dyn.Jcdot_qvel);
+  dyn.equality_rows = 0;
   if (m->neq > 0) AppendEqualityRows(m, qpos, qvel, all, &dyn);
 }
 
 }  // namespace
 
 ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
-                                               const Eigen::VectorXd& qpos,
-                                               const Eigen::VectorXd& qvel,
+                                               Eigen::Ref<const Eigen::VectorXd> qpos,
+                                               Eigen::Ref<const Eigen::VectorXd> qvel,
                                                const std::vector<int>& contact_bodies,
                                                DynamicsTerms terms) {
+  ConstrainedDynamics dyn;
+  ComputeConstrainedDynamics(m, d, qpos, qvel, contact_bodies, terms, &dyn);
+  return dyn;
+}
+
+void ComputeConstrainedDynamics(const mjModel* m, mjData* d,
+                                Eigen::Ref<const Eigen::VectorXd> qpos,
+                                Eigen::Ref<const Eigen::VectorXd> qvel,
+                                const std::vector<int>& contact_bodies, DynamicsTerms terms,
+                                ConstrainedDynamics* out) {
   CheckState(m, qpos, qvel, contact_bodies);
   const int nv = m->nv;
-  ConstrainedDynamics dyn;
+  ConstrainedDynamics& dyn = *out;
   const bool all = terms != DynamicsTerms::kPhiOnly;
 
   Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = qpos;
@@ -188,7 +218,11 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
     if (all) mj_fwdVelocity(m, d);
   }
   ReadEquationOfMotion(m, d, qpos, qvel, contact_bodies, all, &dyn);
-  if (terms == DynamicsTerms::kEquationOfMotion) return dyn;
+  if (terms == DynamicsTerms::kEquationOfMotion) {
+    dyn.Phi.resize(0, 0);
+    dyn.phi.resize(0);
+    return;
+  }
 
   // eq. (7) from mujoco's sparse factor of M (InverseInertiaLower); J_C M⁻¹ J_Cᵀ is factored,
   // never inverted
@@ -224,17 +258,22 @@ ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
     if (dyn.Jc.rows() == 0) dyn.phi = Eigen::VectorXd::Zero(nv);
     dyn.phi -= dyn.Phi * dyn.h;
   }
-  return dyn;
 }
 
 ConstrainedDynamics EquationOfMotionFromData(const mjModel* m, const mjData* d,
                                              const std::vector<int>& contact_bodies) {
-  const Eigen::VectorXd qpos = Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq);
-  const Eigen::VectorXd qvel = Eigen::Map<const Eigen::VectorXd>(d->qvel, m->nv);
-  CheckState(m, qpos, qvel, contact_bodies);
   ConstrainedDynamics dyn;
-  ReadEquationOfMotion(m, d, qpos, qvel, contact_bodies, true, &dyn);
+  EquationOfMotionFromData(m, d, contact_bodies, &dyn);
   return dyn;
+}
+
+void EquationOfMotionFromData(const mjModel* m, const mjData* d,
+                              const std::vector<int>& contact_bodies, ConstrainedDynamics* dyn) {
+  const Eigen::Map<const Eigen::VectorXd> qpos(d->qpos, m->nq), qvel(d->qvel, m->nv);
+  CheckState(m, qpos, qvel, contact_bodies);
+  ReadEquationOfMotion(m, d, qpos, qvel, contact_bodies, true, dyn);
+  dyn->Phi.resize(0, 0);
+  dyn->phi.resize(0);
 }
 
 int SymmetricRank(const Eigen::MatrixXd& symmetric, double relative_tolerance) {

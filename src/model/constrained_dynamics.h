@@ -35,20 +35,33 @@ enum class DynamicsTerms { kPhiOnly, kAll, kEquationOfMotion };
 // origin (3 translational, then 3 rotational), each active joint coupling one row. uses d as
 // scratch: d's state is overwritten.
 ConstrainedDynamics ComputeConstrainedDynamics(const mjModel* m, mjData* d,
-                                               const Eigen::VectorXd& qpos,
-                                               const Eigen::VectorXd& qvel,
+                                               Eigen::Ref<const Eigen::VectorXd> qpos,
+                                               Eigen::Ref<const Eigen::VectorXd> qvel,
                                                const std::vector<int>& contact_bodies,
                                                DynamicsTerms terms = DynamicsTerms::kAll);
+// the same into dyn, reusing its storage: kEquationOfMotion makes no heap allocation once dyn
+// has the sizes (Φ's terms do)
+void ComputeConstrainedDynamics(const mjModel* m, mjData* d,
+                                Eigen::Ref<const Eigen::VectorXd> qpos,
+                                Eigen::Ref<const Eigen::VectorXd> qvel,
+                                const std::vector<int>& contact_bodies, DynamicsTerms terms,
+                                ConstrainedDynamics* dyn);
 
 // the equation-of-motion terms (kEquationOfMotion) read from d at its own state, whose position
 // and velocity stages are done there (mj_forward, or mj_step1 before the control is set): the
 // same numbers ComputeConstrainedDynamics gives at d's qpos and qvel, without redoing the stages
 ConstrainedDynamics EquationOfMotionFromData(const mjModel* m, const mjData* d,
                                              const std::vector<int>& contact_bodies);
+// the same into dyn, reusing its storage: no heap allocation once it has the sizes (but for the
+// rows of joint couplings) — what a controller calls every tick
+void EquationOfMotionFromData(const mjModel* m, const mjData* d,
+                              const std::vector<int>& contact_bodies, ConstrainedDynamics* dyn);
 
 // the 6 rows per body of J_C at the kinematics already in d (mj_kinematics, mj_comPos done)
 Eigen::MatrixXd ContactJacobian(const mjModel* m, const mjData* d,
                                 const std::vector<int>& contact_bodies);
+void ContactJacobian(const mjModel* m, const mjData* d, const std::vector<int>& contact_bodies,
+                     Eigen::MatrixXd* jac);
 
 // rank of a symmetric psd matrix: eigenvalues above relative_tolerance times the largest
 int SymmetricRank(const Eigen::MatrixXd& symmetric, double relative_tolerance = 1e-9);

@@ -326,8 +326,18 @@ Eigen::MatrixXd ContactPointJacobian(const mjModel* m, const mjData* d,
                                      const std::vector<ContactSurface>& surfaces,
                                      const std::vector<int>& bodies,
                                      const Eigen::MatrixXd& body_jacobian) {
+  Eigen::MatrixXd jac;
+  ContactPointJacobian(m, d, surfaces, bodies, body_jacobian, &jac);
+  return jac;
+}
+
+void ContactPointJacobian(const mjModel* m, const mjData* d,
+                          const std::vector<ContactSurface>& surfaces,
+                          const std::vector<int>& bodies, const Eigen::MatrixXd& body_jacobian,
+                          Eigen::MatrixXd* out) {
   const int nv = m->nv;
-  Eigen::MatrixXd jac(3 * CountContactPoints(surfaces), nv);
+  Eigen::MatrixXd& jac = *out;
+  jac.resize(3 * CountContactPoints(surfaces), nv);
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacp;
   int row = 0;
   for (size_t s = 0; s < surfaces.size(); ++s) {
@@ -358,7 +368,6 @@ Eigen::MatrixXd ContactPointJacobian(const mjModel* m, const mjData* d,
     }
     row += 3 * surface.size();
   }
-  return jac;
 }
 
 }  // namespace hbal

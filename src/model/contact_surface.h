@@ -100,6 +100,12 @@ Eigen::MatrixXd ContactPointJacobian(const mjModel* m, const mjData* d,
                                      const std::vector<ContactSurface>& surfaces,
                                      const std::vector<int>& bodies,
                                      const Eigen::MatrixXd& body_jacobian);
+// the same into jac, reusing its storage (no allocation once sized, unless a surface is taken
+// through mj_jac)
+void ContactPointJacobian(const mjModel* m, const mjData* d,
+                          const std::vector<ContactSurface>& surfaces,
+                          const std::vector<int>& bodies, const Eigen::MatrixXd& body_jacobian,
+                          Eigen::MatrixXd* jac);
 
 // the convex hull of points (andrew's monotone chain): their indices counter-clockwise from the
 // lowest x (then y); a point at most `tolerance` from the line through its neighbours (and a

@@ -10,6 +10,9 @@ namespace hbal {
 // qpos ⊖ qpos0: the nv-vector dq with qpos0 ⊕ dq = qpos
 Eigen::VectorXd PoseDifference(const mjModel* m, const Eigen::VectorXd& qpos0,
                                const Eigen::VectorXd& qpos);
+// the same into dq (resized to nv; no allocation once it is)
+void PoseDifference(const mjModel* m, const double* qpos0, const double* qpos,
+                    Eigen::VectorXd* dq);
 
 // qpos ⊕ scale·dq
 Eigen::VectorXd IntegratePose(const mjModel* m, const Eigen::VectorXd& qpos,

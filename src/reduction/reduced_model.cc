@@ -13,7 +13,15 @@ namespace hbal {
 
 Eigen::VectorXd ReducedModel::ReducedCoordinates(const mjModel* m,
                                                  const Eigen::VectorXd& qpos) const {
-  return U.transpose() * PoseDifference(m, qpos0, qpos);
+  Eigen::VectorXd difference, q;
+  ReducedCoordinates(m, qpos.data(), &difference, &q);
+  return q;
+}
+
+void ReducedModel::ReducedCoordinates(const mjModel* m, const double* qpos,
+                                      Eigen::VectorXd* difference, Eigen::VectorXd* q) const {
+  PoseDifference(m, qpos0.data(), qpos, difference);
+  q->noalias() = U.transpose() * *difference;
 }
 
 Eigen::VectorXd ReducedModel::FullPose(const mjModel* m, const Eigen::VectorXd& q) const {

@@ -59,6 +59,9 @@ struct ReducedModel {
 
   // eq. (16): q = Ûᵀ (θ ⊖ θ₀)
   Eigen::VectorXd ReducedCoordinates(const mjModel* m, const Eigen::VectorXd& qpos) const;
+  // the same into q, with θ ⊖ θ₀ left in difference (no allocation once both are sized)
+  void ReducedCoordinates(const mjModel* m, const double* qpos, Eigen::VectorXd* difference,
+                          Eigen::VectorXd* q) const;
   // eq. (15): δθ = Û q, returned as the pose θ₀ ⊕ Û q
   Eigen::VectorXd FullPose(const mjModel* m, const Eigen::VectorXd& q) const;
   // eq. (18): u = Ûᵀ Sᵀ δτ

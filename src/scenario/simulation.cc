@@ -114,8 +114,12 @@ class Loop {
     const bool checked = controlled_ && solver_check_.Due(step);
     if (checked && !callbacks_.qp_log) controller_->set_qp_log(&check_log_);
     // mj_step1 did the position and velocity stages at this state: the controller reads them
-    control_ = controlled_ ? controller_->Step(d_, /*forwarded=*/true)
-                           : PassiveStep(m_, d_, *model_);
+    // (into control_'s own storage: the tick allocates nothing)
+    if (controlled_) {
+      controller_->Step(d_, /*forwarded=*/true, &control_);
+    } else {
+      control_ = PassiveStep(m_, d_, *model_);
+    }
     if (checked && !callbacks_.qp_log) controller_->set_qp_log(nullptr);
     mju_copy(d_->ctrl, control_.tau.data(), m_->nu);
     arrows_ = ApplyPushes(m_, d_, scenario_.pushes, setup_.push_bodies, time_);

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
 
 #include <gtest/gtest.h>
 
+#include "allocation_count.h"
 #include "control/active_set_qp_solver.h"
 #include "model/error.h"
 #include "model/robot.h"
@@ -93,6 +95,22 @@ class BalanceControllerTest : public ::testing::Test {
     SetState(Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(5));
     controller.Reset(data_.get());
     return controller.Step(data_.get());
+  }
+  // from upright at rest, ticks as the run loop makes them: mj_step1, tick(i, d) (which sets
+  // the torques), mj_step2, with 150 N at the chest from tick 50 to 150 (robot A survives it:
+  // docs/results.md), so that the qp's active set changes from tick to tick
+  void RunPushedTicks(int ticks, const std::function<void(int, mjData*)>& tick) {
+    const mjModel* m = robot_->model();
+    mjData* d = data_.get();
+    mju_copy(d->qpos, robot_->PoseQpos("upright").data(), m->nq);
+    mj_forward(m, d);
+    const int chest = robot_->BodyId("chest");
+    for (int i = 0; i < ticks; ++i) {
+      mj_step1(m, d);
+      tick(i, d);
+      d->xfrc_applied[6 * chest] = i >= 50 && i < 150 ? 150.0 : 0.0;
+      mj_step2(m, d);
+    }
   }
 
   static Robot* robot_;
@@ -291,6 +309,48 @@ TEST_F(BalanceControllerTest, AFailureOnTheFirstStepAppliesTheHoldingTorque) {
   const ControlStep step = controller.Step(data_.get());
   EXPECT_EQ(step.status, QpStatus::kFailed);
   EXPECT_EQ(step.tau, model_->tau0);
+}
+
+// the tick into a kept ControlStep makes no heap allocation once its buffers are sized (issue
+// 21; this binary counts its allocations: tests/allocation_count.cc): the first 50 ticks (before
+// the push) size them, the 350 through the push and after are counted: exactly none, the claim
+TEST_F(BalanceControllerTest, AKeptStepAllocatesNothingThroughAPush) {
+  BalanceController controller = MakeController(std::make_unique<ActiveSetQpSolver>());
+  ControlStep step;
+  long counted = 0;
+  int solved = 0;
+  RunPushedTicks(400, [&](int i, mjData* d) {
+    if (i == 0) controller.Reset(d);
+    const long before = AllocationCount();
+    controller.Step(d, /*forwarded=*/true, &step);
+    if (i >= 50) counted += AllocationCount() - before;
+    solved += step.status == QpStatus::kSolved;
+    mju_copy(d->ctrl, step.tau.data(), robot_->model()->nu);
+  });
+  EXPECT_EQ(counted, 0);
+  EXPECT_EQ(solved, 400);
+}
+
+// one controller steps into a kept ControlStep, its twin returns a fresh one each tick: the
+// buffers carried from tick to tick change no number, to the bit
+TEST_F(BalanceControllerTest, AKeptStepGivesTheNumbersOfAFreshOne) {
+  BalanceController kept = MakeController(std::make_unique<ActiveSetQpSolver>());
+  BalanceController fresh = MakeController(std::make_unique<ActiveSetQpSolver>());
+  ControlStep step;
+  int differing = 0;
+  RunPushedTicks(300, [&](int i, mjData* d) {
+    if (i == 0) {
+      kept.Reset(d);
+      fresh.Reset(d);
+    }
+    kept.Step(d, /*forwarded=*/true, &step);
+    const ControlStep other = fresh.Step(d, /*forwarded=*/true);
+    differing += !(step.tau == other.tau && step.corner_forces == other.corner_forces &&
+                   step.x_hat == other.x_hat && step.u_applied == other.u_applied &&
+                   step.expected_fz == other.expected_fz && step.status == other.status);
+    mju_copy(d->ctrl, step.tau.data(), robot_->model()->nu);
+  });
+  EXPECT_EQ(differing, 0);
 }
 
 }  // namespace
