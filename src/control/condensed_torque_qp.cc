@@ -80,16 +80,15 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
 
   // τ = D⁻¹(M_a θ̈ + h_a − J_p,aᵀ f) from the actuated rows of eq. (4), so ÛᵀSᵀτ = B̃(...) = K θ̈ +
   // ... with B̃ = ÛᵀSᵀD⁻¹ and K = B̃ M_a (M is symmetric: M_aᵀ is M's actuated columns)
-  if (actuated_block_) {
-    m_actuated_ = dyn.M.middleCols(actuated_row_[0], nu);
-    j_actuated_ = jp.middleCols(actuated_row_[0], nu);
-  } else {
+  if (!actuated_block_) {
     m_actuated_ = dyn.M(Eigen::all, actuated_row_);
     j_actuated_ = jp(Eigen::all, actuated_row_);
   }
+  const Eigen::Ref<const Eigen::MatrixXd> m_a = Actuated(dyn.M, m_actuated_);
+  const Eigen::Ref<const Eigen::MatrixXd> j_a = Actuated(jp, j_actuated_);
   b_scaled_ = input_map * gear_.cwiseInverse().asDiagonal();
   kt_.resize(n, k + 1);
-  kt_.leftCols(k).noalias() = m_actuated_ * b_scaled_.transpose();
+  kt_.leftCols(k).noalias() = m_a * b_scaled_.transpose();
   kt_.col(k) = terms.qacc_star;
 
   // A θ̈ = c + A_f f with A = [J_C; M_b]: J_C θ̈ = −J̇_C θ̇ (eq. 6), M_b θ̈ = J_p,bᵀ f − h_b
@@ -143,7 +142,7 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   // the best ζ₂ − t₂ = −U_wᵀN s / W_a, where it costs ½sᵀN s. [U_f δ] = K₁[F ζ₁₀] − B̃[J_p,aᵀ 0]
   // + (0, B̃h_a − ū + U_w t₂)
   u_f_.noalias() = rotated_.leftCols(k).transpose() * f_map_;
-  u_f_.leftCols(nf).noalias() -= b_scaled_ * j_actuated_.transpose();
+  u_f_.leftCols(nf).noalias() -= b_scaled_ * j_a.transpose();
   // h_a entry by entry (an indexed view would copy actuated_row_); Expand uses it too
   h_actuated_.resize(nu);
   for (int i = 0; i < nu; ++i) h_actuated_[i] = dyn.h[actuated_row_[i]];
@@ -191,8 +190,16 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   return true;
 }
 
-void CondensedTorqueQp::Expand(const Eigen::VectorXd& f, Eigen::VectorXd* qacc,
-                               Eigen::VectorXd* tau) {
+Eigen::Ref<const Eigen::MatrixXd> CondensedTorqueQp::Actuated(
+    const Eigen::MatrixXd& a, const Eigen::MatrixXd& gathered) const {
+  if (actuated_block_) return a.middleCols(actuated_row_[0], actuated_row_.size());
+  return gathered;
+}
+
+void CondensedTorqueQp::Expand(const TorqueProblemTerms& terms, const Eigen::VectorXd& f,
+                               Eigen::VectorXd* qacc, Eigen::VectorXd* tau) {
+  const ConstrainedDynamics& dyn = *terms.dynamics;
+  const Eigen::MatrixXd& jp = dyn.equality_rows > 0 ? stacked_ : terms.corner_jacobian;
   const int k = static_cast<int>(kt_.cols()) - 1;
   const auto l = gram_llt_.matrixL();
   // v = θ̈* − KᵀN s / W_a, θ̈ = Q₁ζ₁ + (I − Q₁Q₁ᵀ)v = v + Q₁(ζ₁ − Q₁ᵀv), ζ₁ = ζ₁₀ + F f
@@ -209,9 +216,9 @@ void CondensedTorqueQp::Expand(const Eigen::VectorXd& f, Eigen::VectorXd* qacc,
   zeta_.noalias() += f_map_.leftCols(nf) * f;
   l.transpose().solveInPlace(zeta_);
   qacc->noalias() += at_ * zeta_;
-  tau->noalias() = m_actuated_.transpose() * *qacc;
+  tau->noalias() = Actuated(dyn.M, m_actuated_).transpose() * *qacc;
   *tau += h_actuated_;
-  tau->noalias() -= j_actuated_.transpose() * f;
+  tau->noalias() -= Actuated(jp, j_actuated_).transpose() * f;
   *tau = tau->cwiseQuotient(gear_);
 }
 

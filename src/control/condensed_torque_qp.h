@@ -32,13 +32,18 @@ class CondensedTorqueQp {
   bool Formulate(const TorqueProblemTerms& terms, const Eigen::MatrixXd& input_map,
                  const Eigen::VectorXd& tau0, const TorqueWeights& weights);
   const QuadraticProgram& qp() const { return qp_; }
-  // θ̈ and τ of the full problem's minimiser with point forces f, after a true Formulate (of
-  // whose terms it keeps what it needs)
-  void Expand(const Eigen::VectorXd& f, Eigen::VectorXd* qacc, Eigen::VectorXd* tau);
+  // θ̈ and τ of the full problem's minimiser with point forces f, after a true Formulate of
+  // the same terms
+  void Expand(const TorqueProblemTerms& terms, const Eigen::VectorXd& f, Eigen::VectorXd* qacc,
+              Eigen::VectorXd* tau);
 
  private:
   // the row of Sᵀ each actuator drives (gear_ its entry) and the rows none drives
   bool FindActuatedRows(const Eigen::MatrixXd& st);
+  // a's actuated columns (a: M, or J_p and J_eq): a block of a itself when they are one run of
+  // consecutive columns (no copy), else `gathered`, the copy Formulate made
+  Eigen::Ref<const Eigen::MatrixXd> Actuated(const Eigen::MatrixXd& a,
+                                             const Eigen::MatrixXd& gathered) const;
 
   Eigen::MatrixXd st_;  // the Sᵀ they were found for
   bool structured_ = false;
@@ -52,7 +57,9 @@ class CondensedTorqueQp {
   Eigen::LLT<Eigen::MatrixXd> gram_llt_;
   Eigen::MatrixXd f_map_;                  // [F ζ₁₀ − t₁], F = L⁻¹A_f: ζ₁ = ζ₁₀ + F f
   Eigen::VectorXd zeta10_;
-  Eigen::MatrixXd m_actuated_, j_actuated_;  // M_aᵀ, J_p's columns, at the actuated rows
+  // M_aᵀ, J_p's columns, at the actuated rows, when those are not one run (else blocks of the
+  // terms' own: Actuated)
+  Eigen::MatrixXd m_actuated_, j_actuated_;
   Eigen::MatrixXd b_scaled_;               // B̃ = ÛᵀSᵀ D⁻¹, D the actuated entries of Sᵀ
   Eigen::MatrixXd kt_;                     // [Kᵀ θ̈*], K = B̃ M_a
   Eigen::MatrixXd rotated_;                // Q₁ᵀ[Kᵀ θ̈*] = [K₁ᵀ t₁]

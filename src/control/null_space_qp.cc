@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include <Eigen/Core>
@@ -195,13 +196,22 @@ void NullSpaceQp::AddCongruence(int x) {
 
 void NullSpaceQp::Reduce(const QuadraticProgram& qp) {
   const int n = qp.variables();
-  if (free_ == n) {
+  no_equalities_ = free_ == n;
+  if (no_equalities_) {
     // no equalities: Z = I, x_p = 0, so G = (H + Hᵀ)/2 and a = g, entry for entry as below
     reduced_hessian_.noalias() = 0.5 * (qp.H + qp.H.transpose());
     reduced_gradient_ = qp.g;
-    AddInequalities(qp);
+    rows_reused_ = rows_kept_ && SameInequalities(qp);
+    if (!rows_reused_) {
+      AddInequalities(qp);
+      kept_a_in_ = qp.A_in;
+      kept_b_in_ = qp.b_in;
+      kept_lower_ = qp.lower;
+      kept_upper_ = qp.upper;
+    }
     return;
   }
+  rows_reused_ = false;
   // which blocks of H are nonzero (and which diagonal blocks are diagonal), then those blocks
   // of (H + Hᵀ)/2; a column with nothing off its diagonal needs no entry by entry look
   for (auto& row : nonzero_) std::fill(row, row + 3, false);
@@ -287,7 +297,17 @@ void NullSpaceQp::Reduce(const QuadraticProgram& qp) {
   AddInequalities(qp);
 }
 
+bool NullSpaceQp::SameInequalities(const QuadraticProgram& qp) const {
+  auto same = [](const auto& a, const auto& b) {
+    return a.rows() == b.rows() && a.cols() == b.cols() &&
+           std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+  };
+  return same(qp.A_in, kept_a_in_) && same(qp.b_in, kept_b_in_) &&
+         same(qp.lower, kept_lower_) && same(qp.upper, kept_upper_);
+}
+
 void NullSpaceQp::AddInequalities(const QuadraticProgram& qp) {
+  rows_kept_ = false;  // d and the ids are made again here (MinimiseUntouched may keep them)
   const int n = qp.variables();
   const int m_in = static_cast<int>(qp.A_in.rows());
   int rows = m_in;
@@ -356,11 +376,18 @@ void NullSpaceQp::AddInequalities(const QuadraticProgram& qp) {
 bool NullSpaceQp::Condense() { return MinimiseUntouched() && Cholesky(&schur_); }
 
 bool NullSpaceQp::MinimiseUntouched() {
+  reduced_hessian_.triangularView<Eigen::StrictlyUpper>() = reduced_hessian_.transpose();
+  if (rows_reused_) {
+    // the rows of the last solve, still whole in touched_rows_: every coordinate touched
+    schur_.swap(reduced_hessian_);
+    schur_gradient_.swap(reduced_gradient_);
+    return true;
+  }
   untouched_.clear();
   touched_.clear();
   for (int j = 0; j < free_; ++j)
     (inequality_rows_.col(j).isZero(0) ? untouched_ : touched_).push_back(j);
-  reduced_hessian_.triangularView<Eigen::StrictlyUpper>() = reduced_hessian_.transpose();
+  rows_kept_ = no_equalities_ && untouched_.empty();
   if (untouched_.empty()) {
     // every coordinate touched: C_T = C, S = G (the buffers trade places, nothing is copied)
     touched_rows_.swap(inequality_rows_);

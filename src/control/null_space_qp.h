@@ -53,6 +53,8 @@ class NullSpaceQp {
   // Z_E = T_F + T_B Z_B, made only when something needs it
   const RowMatrix& SingletonRows();
   void AddInequalities(const QuadraticProgram& qp);
+  // A_in, b_in and the bounds byte for byte those C and d were last made from
+  bool SameInequalities(const QuadraticProgram& qp) const;
   // S and a_S; false unless G_UU is definite
   bool MinimiseUntouched();
   // x from z
@@ -93,6 +95,15 @@ class NullSpaceQp {
   Eigen::VectorXd bounds_, row_weights_;     // d, 1 / |row in x|
   std::vector<int> ids_;                     // row of C -> constraint id
   std::vector<int> row_of_id_;               // constraint id -> row of C (−1: absent)
+  // without equalities C and d depend on A_in, b_in and the bounds alone, and the torque
+  // optimisation's pyramid rows are the same every tick: what they were made from, and whether
+  // the last Condense left them whole in touched_rows_ (every coordinate touched), so that the
+  // next Reduce of the same rows makes neither again
+  Eigen::MatrixXd kept_a_in_;
+  Eigen::VectorXd kept_b_in_, kept_lower_, kept_upper_;
+  bool rows_kept_ = false;
+  bool rows_reused_ = false;  // this Reduce reused them
+  bool no_equalities_ = false;  // this Reduce had Z = I
 
   // Condense: U minimised out of T
   std::vector<int> untouched_, touched_;

@@ -159,7 +159,7 @@ void TorqueOptimizer::Solve(const TorqueProblemTerms& terms, TorqueSolution* out
   if (solution.status == QpStatus::kSolved) {
     result.corner_forces = solution.x.head(nf);
     result.equality_forces = solution.x.tail(ne);
-    condensed_.Expand(solution.x, &result.qacc, &result.tau);
+    condensed_.Expand(terms, solution.x, &result.qacc, &result.tau);
     result.objective = FullObjective(weights_, input_map_, input_tau0_, terms, result,
                                      point_weights_, &reduced_input_);
   }

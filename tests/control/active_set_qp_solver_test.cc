@@ -623,6 +623,57 @@ TEST(ActiveSetQpSolverTest, WarmStartAfterAJumpMatchesCold) {
   }
 }
 
+// without equalities a solver keeps the rows C and d it made when the next qp's A_in, b_in and
+// bounds are byte for byte the same (the torque optimisation's pyramid rows): a sequence that
+// repeats them, changes each alone and puts a qp with equalities (which makes other rows)
+// between gives, solve for solve, the bits of a fresh solver (cold starts both: the same steps)
+TEST(ActiveSetQpSolverTest, KeptRowsFollowEveryChangeOfTheRows) {
+  std::mt19937 rng(23);
+  const QuadraticProgram base = RandomFeasibleProblem(12, 0, 10, Curvature::kDefinite, rng);
+  // each change on a row the base minimiser is on, or a bound it then violates
+  ActiveSetQpOptions options;
+  options.warm_start = false;
+  ActiveSetQpSolver first(options);
+  const QpSolution at_base = first.Solve(base);
+  ASSERT_EQ(at_base.status, QpStatus::kSolved);
+  const int active = first.active_set().empty() ? 0 : first.active_set()[0];
+  ASSERT_LT(active, base.A_in.rows());  // an A_in row (the random problems' bounds are loose)
+  QuadraticProgram row = base, rhs = base, lower = base, upper = base;
+  row.A_in.row(active) *= 1.5;
+  rhs.b_in[active] += 0.3;
+  // a lower bound above x on a variable with room below its upper one, and the converse
+  int below = -1, above = -1;
+  for (int i = 0; i < base.variables(); ++i) {
+    if (below < 0 && base.upper[i] > at_base.x[i] + 0.2) below = i;
+    if (above < 0 && base.lower[i] < at_base.x[i] - 0.2 && i != below) above = i;
+  }
+  ASSERT_GE(below, 0);
+  ASSERT_GE(above, 0);
+  lower.lower[below] = at_base.x[below] + 0.1;
+  upper.upper[above] = at_base.x[above] - 0.1;
+  const QuadraticProgram equalities = RandomFeasibleProblem(12, 3, 10, Curvature::kDefinite, rng);
+  ActiveSetQpSolver kept(options);
+  int distinct = 0;
+  VectorXd last;
+  // each change alone (from and back to base), then base after a qp with equalities
+  const std::vector<const QuadraticProgram*> sequence = {
+      &base, &base, &rhs, &base, &lower, &base, &upper, &base, &row, &equalities, &base, &base};
+  for (const QuadraticProgram* qp : sequence) {
+    ActiveSetQpSolver fresh(options);
+    const QpSolution a = kept.Solve(*qp);
+    const QpSolution b = fresh.Solve(*qp);
+    ASSERT_EQ(a.status, QpStatus::kSolved);
+    ASSERT_EQ(b.status, QpStatus::kSolved);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(kept.active_set(), fresh.active_set());
+    distinct += last.size() == a.x.size() && last != a.x;
+    last = a.x;
+  }
+  // the changes move the minimiser (else stale rows could pass unnoticed): every change of
+  // qp moves it (9 of the 11 pairs), the repeats do not
+  EXPECT_EQ(distinct, 9);
+}
+
 // a warm start is not attempted across sizes, and an infeasible solve forgets the active set
 TEST(ActiveSetQpSolverTest, WarmStartAcrossSizesAndFailures) {
   std::mt19937 rng(11);
