@@ -37,10 +37,9 @@ QpSolution ActiveSetQpSolver::Solve(const QuadraticProgram& qp) {
   return solution;
 }
 
-void ActiveSetQpSolver::ClearMultipliers() {
-  inequality_multipliers_.resize(0);
-  lower_multipliers_.resize(0);
-  upper_multipliers_.resize(0);
+const Eigen::VectorXd& ActiveSetQpSolver::NoMultipliers() {
+  static const Eigen::VectorXd* none = new Eigen::VectorXd;
+  return *none;
 }
 
 void ActiveSetQpSolver::SolveInto(const QuadraticProgram& qp, QpSolution* out) {
@@ -60,31 +59,26 @@ void ActiveSetQpSolver::SolveInto(const QuadraticProgram& qp, QpSolution* out) {
   warm_ids.assign(active_set_.begin(), active_set_.end());
   previous_variables_ = previous_equalities_ = previous_inequalities_ = -1;
   active_set_.clear();
-  // the multipliers are cleared on every way out but kSolved, which sets them in place
+  solved_ = false;  // the multipliers are shown only after kSolved, which sets them in place
   QpSolution& solution = *out;
   solution.status = QpStatus::kFailed;
   solution.objective = 0;
   solution.iterations = 0;
   for (int i = 0; i < n; ++i) {
     if (qp.lower[i] > qp.upper[i] || qp.lower[i] == kInf || qp.upper[i] == -kInf) {
-      ClearMultipliers();
       solution.status = QpStatus::kInfeasible;
       return;
     }
   }
   const double tolerance = options_.feasibility_tolerance * (1 + qp.RightHandSideScale());
   if (!problem.Eliminate(qp, tolerance)) {
-    ClearMultipliers();
     solution.status = QpStatus::kInfeasible;
     return;
   }
   problem.Reduce(qp);
 
   // the reduced hessian must be positive definite, with no pivot lost to rounding
-  if (!problem.Condense()) {
-    ClearMultipliers();
-    return;
-  }
+  if (!problem.Condense()) return;
   // a warm start whose rows are still the active set ends here, with no dual step
   std::vector<int>& warm_rows = work_->warm_rows;
   warm_rows.clear();
@@ -103,23 +97,19 @@ void ActiveSetQpSolver::SolveInto(const QuadraticProgram& qp, QpSolution* out) {
     const DualMethod::Result result = dual.Run(problem.row_weights(), 0.5 * tolerance,
                                                options_.max_iterations, &solution.iterations);
     if (result == DualMethod::Result::kInfeasible) {
-      ClearMultipliers();
       solution.status = QpStatus::kInfeasible;
       return;
     }
-    if (result != DualMethod::Result::kOptimal) {
-      ClearMultipliers();
-      return;
-    }
+    if (result != DualMethod::Result::kOptimal) return;
   }
 
   problem.Expand(dual.z(), &solution.x);
   solution.objective = qp.Objective(solution.x, &work_->hessian_product);
   if (!solution.x.allFinite() || !(qp.Violation(solution.x, &work_->row_product) <= tolerance)) {
-    ClearMultipliers();
     return;
   }
   solution.status = QpStatus::kSolved;
+  solved_ = true;
 
   const int m_in = static_cast<int>(qp.A_in.rows());
   inequality_multipliers_.setZero(m_in);

@@ -88,20 +88,27 @@ class ActiveSetQpSolver : public QpSolver {
   // of the last kSolved solve (empty otherwise): the multipliers ≥ 0 of the A_in rows, of the
   // lower and of the upper bounds (0 when inactive or infinite), such that
   // Hx + g − A_inᵀλ − μ_lower + μ_upper lies in the range of A_eqᵀ
-  const Eigen::VectorXd& inequality_multipliers() const { return inequality_multipliers_; }
-  const Eigen::VectorXd& lower_multipliers() const { return lower_multipliers_; }
-  const Eigen::VectorXd& upper_multipliers() const { return upper_multipliers_; }
+  const Eigen::VectorXd& inequality_multipliers() const {
+    return solved_ ? inequality_multipliers_ : NoMultipliers();
+  }
+  const Eigen::VectorXd& lower_multipliers() const {
+    return solved_ ? lower_multipliers_ : NoMultipliers();
+  }
+  const Eigen::VectorXd& upper_multipliers() const {
+    return solved_ ? upper_multipliers_ : NoMultipliers();
+  }
   // ids of the active rows of the last kSolved solve: j for A_in row j, m_in + i for the lower
   // bound of x_i, m_in + n + i for its upper bound
   const std::vector<int>& active_set() const { return active_set_; }
 
  private:
   struct Workspace;  // the buffers of a solve, kept out of this header
-  void ClearMultipliers();  // empty, as after a solve that is not kSolved
+  static const Eigen::VectorXd& NoMultipliers();  // what the accessors show unless solved_
 
   ActiveSetQpOptions options_;
   std::unique_ptr<Workspace> work_;
   Eigen::VectorXd inequality_multipliers_, lower_multipliers_, upper_multipliers_;
+  bool solved_ = false;  // the last solve was kSolved
   std::vector<int> active_set_;
   // sizes of the problem active_set_ belongs to (−1: none)
   Eigen::Index previous_variables_ = -1, previous_equalities_ = -1, previous_inequalities_ = -1;

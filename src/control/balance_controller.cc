@@ -62,14 +62,14 @@ BalanceController::BalanceController(const Robot& robot, const ReducedModel& mod
       observer_(model.A, model.B, robot.model()->opt.timestep, parameters.observer_poles[0],
                 parameters.observer_poles[1]),
       optimizer_(model.input_map, model.tau0, WeightsOf(parameters), std::move(solver)),
-      w_c_(Eigen::VectorXd::Constant(model.contacts.size(), parameters.w_c)),
       reference_(model.qpos0),
       last_tau_(model.tau0) {
   // the soles at the nominal pose, carried with the feet every step
   mju_copy(scratch_->qpos, model.qpos0.data(), m_->nq);
   mj_kinematics(m_, scratch_.get());
   surfaces_ = FindContactSurfaces(m_, scratch_.get(), contact_bodies_);
-  contact_points_ = ContactPointCounts(surfaces_);
+  terms_.w_c = Eigen::VectorXd::Constant(model.contacts.size(), parameters.w_c);
+  terms_.contact_points = ContactPointCounts(surfaces_);
   if (parameters.controller == "mpc") {
     ContactLimitOptions options;
     options.friction = parameters.friction;
@@ -116,8 +116,6 @@ void BalanceController::Step(const mjData* measured, bool forwarded, ControlStep
   PoseDifference(m_, measured->qpos, reference_.data(), &pose_offset_);
   terms.qacc_star = parameters_.kp * pose_offset_ - parameters_.kd * qvel;
   terms.u_star = step.u_star;
-  terms.w_c = w_c_;
-  terms.contact_points = contact_points_;
 
   // the kinematics and dynamics at (θ, θ̇): the measured data's own, or redone on scratch_
   const mjData* at_state = measured;
@@ -141,7 +139,6 @@ void BalanceController::Step(const mjData* measured, bool forwarded, ControlStep
   step.status = solution.status;
   step.expected_fz.setConstant(surfaces_.size(), std::nan(""));
   step.expected_cop.setConstant(surfaces_.size(), 2, std::nan(""));
-  if (solution.status != QpStatus::kSolved) step.corner_forces.resize(0);
   if (solution.status == QpStatus::kSolved) {
     last_tau_ = solution.tau;
     step.corner_forces = solution.corner_forces;
@@ -158,6 +155,7 @@ void BalanceController::Step(const mjData* measured, bool forwarded, ControlStep
       if (fz > 1e-9) step.expected_cop.row(b) = (moment / fz).transpose();
     }
   } else {
+    step.corner_forces.resize(0);
     ++failed_solves_;
   }
   step.tau = last_tau_;

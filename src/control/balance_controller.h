@@ -65,8 +65,8 @@ class BalanceController {
   void Step(const mjData* measured, bool forwarded, ControlStep* step);
 
   // the stepping ramp changes the contact weights; default W_c for each contact
-  void set_contact_weights(const Eigen::VectorXd& w_c) { w_c_ = w_c; }
-  const Eigen::VectorXd& contact_weights() const { return w_c_; }
+  void set_contact_weights(const Eigen::VectorXd& w_c) { terms_.w_c = w_c; }
+  const Eigen::VectorXd& contact_weights() const { return terms_.w_c; }
   // the reference pose of eq. (31), θ₀ of the model unless set
   void set_reference_pose(const Eigen::VectorXd& qpos) { reference_ = qpos; }
 
@@ -91,16 +91,14 @@ class BalanceController {
   ControlParameters parameters_;
   std::vector<int> contact_bodies_;
   std::vector<ContactSurface> surfaces_;
-  std::vector<int> contact_points_;  // the number of points of each surface
   LinearQuadraticRegulatorResult lqr_;
   Observer observer_;
   TorqueOptimizer optimizer_;
-  Eigen::VectorXd w_c_;
   Eigen::VectorXd reference_;
   Eigen::VectorXd last_tau_;
   int failed_solves_ = 0;
-  // the tick's buffers: θ ⊖ θ₀ (then θ_ref ⊖ θ), the dynamics, the qp's terms and solution,
-  // τ − τ₀
+  // the tick's buffers: θ ⊖ θ₀ (then θ_ref ⊖ θ), the dynamics, the qp's terms (whose W_c per
+  // contact body and point counts are the controller's own) and solution, τ − τ₀
   Eigen::VectorXd pose_offset_;
   ConstrainedDynamics dynamics_;
   TorqueProblemTerms terms_{};

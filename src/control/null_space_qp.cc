@@ -196,8 +196,7 @@ void NullSpaceQp::AddCongruence(int x) {
 
 void NullSpaceQp::Reduce(const QuadraticProgram& qp) {
   const int n = qp.variables();
-  no_equalities_ = free_ == n;
-  if (no_equalities_) {
+  if (NoEqualities()) {
     // no equalities: Z = I, x_p = 0, so G = (H + Hᵀ)/2 and a = g, entry for entry as below
     reduced_hessian_.noalias() = 0.5 * (qp.H + qp.H.transpose());
     reduced_gradient_ = qp.g;
@@ -320,7 +319,7 @@ void NullSpaceQp::AddInequalities(const QuadraticProgram& qp) {
 
   // A_in Z ≥ b_in − A_in x_p, over the nonzeros of A_in (A_in itself when Z = I: + 0 makes a
   // −0 the +0 the sum gives)
-  if (m_in > 0 && free_ == n) {
+  if (m_in > 0 && NoEqualities()) {
     inequality_rows_.topRows(m_in) = qp.A_in.array() + 0.0;
     bounds_.head(m_in) = qp.b_in;
   } else if (m_in > 0) {
@@ -387,7 +386,7 @@ bool NullSpaceQp::MinimiseUntouched() {
   touched_.clear();
   for (int j = 0; j < free_; ++j)
     (inequality_rows_.col(j).isZero(0) ? untouched_ : touched_).push_back(j);
-  rows_kept_ = no_equalities_ && untouched_.empty();
+  rows_kept_ = NoEqualities() && untouched_.empty();
   if (untouched_.empty()) {
     // every coordinate touched: C_T = C, S = G (the buffers trade places, nothing is copied)
     touched_rows_.swap(inequality_rows_);

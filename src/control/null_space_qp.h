@@ -48,6 +48,8 @@ class NullSpaceQp {
  private:
   // Eliminate without equalities: x = z
   bool EliminateNothing(int n);
+  // Z = I: no equality was kept (none, or all dropped as dependent)
+  bool NoEqualities() const { return basic_ == 0 && singletons_ == 0; }
   // G += Z_xᵀ H_xx Z_x for group x ≥ 1, through H_xx = WᵀW
   void AddCongruence(int x);
   // Z_E = T_F + T_B Z_B, made only when something needs it
@@ -103,7 +105,6 @@ class NullSpaceQp {
   Eigen::VectorXd kept_b_in_, kept_lower_, kept_upper_;
   bool rows_kept_ = false;
   bool rows_reused_ = false;  // this Reduce reused them
-  bool no_equalities_ = false;  // this Reduce had Z = I
 
   // Condense: U minimised out of T
   std::vector<int> untouched_, touched_;

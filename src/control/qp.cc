@@ -8,6 +8,11 @@
 
 namespace hbal {
 
+double QuadraticProgram::Objective(const Eigen::VectorXd& x) const {
+  Eigen::VectorXd product;
+  return Objective(x, &product);
+}
+
 double QuadraticProgram::Violation(const Eigen::VectorXd& x) const {
   Eigen::VectorXd product;
   return Violation(x, &product);

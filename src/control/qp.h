@@ -20,7 +20,7 @@ struct QuadraticProgram {
   Eigen::VectorXd lower, upper;
 
   int variables() const { return static_cast<int>(g.size()); }
-  double Objective(const Eigen::VectorXd& x) const { return 0.5 * x.dot(H * x) + g.dot(x); }
+  double Objective(const Eigen::VectorXd& x) const;
   // largest violation of any constraint at x (0 when feasible)
   double Violation(const Eigen::VectorXd& x) const;
   // the same numbers, the products with x in a buffer of the caller's (no allocation once sized)
