@@ -1,7 +1,10 @@
 #include "model/constrained_dynamics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -25,9 +28,16 @@ void ContactJacobianRate(const mjModel* m, const mjData* d, const std::vector<in
   if (contact_bodies.empty()) return;
   // the bodies' accelerations, kept per thread: no allocation once sized
   thread_local Eigen::Matrix<double, 6, Eigen::Dynamic> cacc;
+  thread_local std::vector<char> needed;
   cacc.resize(6, m->nbody);
   cacc.col(0).setZero();
+  // only the contact bodies and their ancestors (a parent's id is below its children's)
+  needed.assign(m->nbody, 0);
+  for (int body : contact_bodies) {
+    for (int b = body; b > 0 && !needed[b]; b = m->body_parentid[b]) needed[b] = 1;
+  }
   for (int b = 1; b < m->nbody; ++b) {
+    if (!needed[b]) continue;
     cacc.col(b) = cacc.col(m->body_parentid[b]);
     for (int j = m->body_dofadr[b]; j < m->body_dofadr[b] + m->body_dofnum[b]; ++j) {
       cacc.col(b) += Eigen::Map<const Eigen::Matrix<double, 6, 1>>(d->cdof_dot + 6 * j) *
@@ -83,13 +93,28 @@ Eigen::MatrixXd InverseInertiaLower(const mjModel* m, const mjData* d) {
 void DenseInertia(const mjModel* m, const mjData* d, Eigen::MatrixXd* dense) {
   const int nv = m->nv;
   dense->setZero(nv, nv);
-  for (int i = 0; i < nv; ++i) {
-    const mjtNum* entry = d->qM + m->dof_Madr[i];
-    for (int j = i; j >= 0; j = m->dof_parentid[j]) {
-      (*dense)(i, j) = *entry;
-      (*dense)(j, i) = *entry++;
+  // where each entry of qM goes, for the tree it was made for (kept per thread: walking the
+  // ancestors is a chain of dependent loads, the table a plain gather and scatter)
+  thread_local std::vector<int> parent, madr, source, lower, upper;
+  if (!(static_cast<int>(parent.size()) == nv &&
+        std::equal(parent.begin(), parent.end(), m->dof_parentid) &&
+        std::equal(madr.begin(), madr.end(), m->dof_Madr))) {
+    parent.assign(m->dof_parentid, m->dof_parentid + nv);
+    madr.assign(m->dof_Madr, m->dof_Madr + nv);
+    source.clear();
+    lower.clear();
+    upper.clear();
+    for (int i = 0; i < nv; ++i) {
+      int entry = m->dof_Madr[i];
+      for (int j = i; j >= 0; j = m->dof_parentid[j]) {
+        source.push_back(entry++);
+        lower.push_back(i + nv * j);  // (i, j): j is i or an ancestor, j ≤ i
+        upper.push_back(j + nv * i);
+      }
     }
   }
+  double* out = dense->data();
+  for (size_t k = 0; k < source.size(); ++k) out[lower[k]] = out[upper[k]] = d->qM[source[k]];
 }
 
 // the active joint couplings' rows below the contact rows of J_C (and J̇_C θ̇)
@@ -169,7 +194,11 @@ void ReadEquationOfMotion(const mjModel* m, const mjData* d, Eigen::Ref<const Ei
             Eigen::Map<const Eigen::VectorXd>(d->qfrc_passive, nv);
   }
   // eq. (5): generalized force = actuator_momentᵀ · actuator force
-  dyn.St = Eigen::Map<const RowMatrix>(d->actuator_moment, nu, nv).transpose();
+  // (a row-major nu x nv is Sᵀ's column-major layout: copied only when its bytes change)
+  if (!(dyn.St.rows() == nv && dyn.St.cols() == nu &&
+        std::memcmp(dyn.St.data(), d->actuator_moment, sizeof(double) * nu * nv) == 0)) {
+    dyn.St = Eigen::Map<const RowMatrix>(d->actuator_moment, nu, nv).transpose();
+  }
   ContactJacobian(m, d, contact_bodies, &dyn.Jc);
   if (all) ContactJacobianRate(m, d, contact_bodies, &dyn.Jcdot_qvel);
   dyn.equality_rows = 0;

@@ -354,12 +354,15 @@ void ContactPointJacobian(const mjModel* m, const mjData* d,
       continue;
     }
     // v + ω × r column by column (a column's 6 rows are contiguous), r from the body's origin
+    // (the points' r first, kept per thread: the loop below then reads nothing it writes)
     const Eigen::Vector3d origin = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * surface.body);
+    thread_local std::vector<Eigen::Vector3d> offsets;
+    offsets.resize(surface.points.size());
+    for (size_t i = 0; i < offsets.size(); ++i) offsets[i] = surface.points[i] - origin;
     for (int c = 0; c < nv; ++c) {
       const double* vw = body_jacobian.col(c).data() + 6 * s;
       double* out = jac.col(c).data() + row;
-      for (const Eigen::Vector3d& point : surface.points) {
-        const Eigen::Vector3d r = point - origin;
+      for (const Eigen::Vector3d& r : offsets) {
         out[0] = vw[0] + (vw[4] * r.z() - vw[5] * r.y());
         out[1] = vw[1] + (vw[5] * r.x() - vw[3] * r.z());
         out[2] = vw[2] + (vw[3] * r.y() - vw[4] * r.x());

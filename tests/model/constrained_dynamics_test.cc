@@ -310,5 +310,51 @@ TEST_F(ConstrainedDynamicsTest, WeldedMujocoInMotionOmitsTheJacobianRateTerm) {
   }
 }
 
+// a floating body with two one-hinge bodies below it, side by side (`nested` false) or one below
+// the other: the same nv (8) and nu (2), other trees, motors of other gears
+std::string TwoHingeModel(bool nested, double gear) {
+  const std::string b = R"(<body name="b" pos="0 .1 -.2"><joint name="jb" axis="0 1 0"/>
+      <geom size=".05" mass="0.7"/></body>)";
+  return std::string(R"(<mujoco><worldbody><body name="base" pos="0 0 1"><freejoint/>
+    <geom size=".1" mass="3"/><body name="a" pos="0 0 -.2"><joint name="ja" axis="1 0 0"/>
+      <geom size=".05" mass="0.5"/>)") +
+         (nested ? b + "</body>" : "</body>" + b) + R"(</body></worldbody><actuator>
+    <motor joint="ja" gear=")" + std::to_string(gear) + R"("/>
+    <motor joint="jb" gear=")" + std::to_string(2 * gear) + R"("/></actuator></mujoco>)";
+}
+
+TEST(EquationOfMotionFromDataTest, OneBufferFollowsModelsOfOneSizeWithOtherTrees) {
+  // the equation of motion read into one ConstrainedDynamics from two models in turn: M must be
+  // mujoco's mj_fullM and Sᵀ its actuator moments each time (M's scatter table is kept for a
+  // tree, Sᵀ copied only when its bytes change: both must follow the model; with the table
+  // kept from the other tree, M(7, 6) and M(7, 5) trade places)
+  testing::ScopedTempDir dir("dense_inertia");
+  char error[200] = "";
+  MjModelPtr side(mj_loadXML(dir.Write("side.xml", TwoHingeModel(false, 2)).c_str(), nullptr,
+                             error, sizeof(error)));
+  ASSERT_TRUE(side) << error;
+  MjModelPtr nested(mj_loadXML(dir.Write("nested.xml", TwoHingeModel(true, 5)).c_str(), nullptr,
+                               error, sizeof(error)));
+  ASSERT_TRUE(nested) << error;
+  ASSERT_EQ(side->nv, nested->nv);
+  ASSERT_NE(side->dof_parentid[7], nested->dof_parentid[7]);
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  std::mt19937 rng(11);
+  ConstrainedDynamics dyn;
+  for (int round = 0; round < 4; ++round) {
+    const mjModel* m = round % 2 == 0 ? side.get() : nested.get();
+    MjDataPtr d(mj_makeData(m));
+    Eigen::Map<VectorXd>(d->qpos + 7, 2) = RandomVector(2, 0.5, rng);
+    Eigen::Map<VectorXd>(d->qvel, m->nv) = RandomVector(m->nv, 0.5, rng);
+    mj_forward(m, d.get());
+    EquationOfMotionFromData(m, d.get(), {mj_name2id(m, mjOBJ_BODY, "b")}, &dyn);
+    RowMatrix dense(m->nv, m->nv);
+    mj_fullM(m, dense.data(), d->qM);
+    EXPECT_TRUE(dyn.M == MatrixXd(dense)) << "round " << round << "\n" << dyn.M;
+    const MatrixXd st = Eigen::Map<const RowMatrix>(d->actuator_moment, m->nu, m->nv).transpose();
+    EXPECT_TRUE(dyn.St == st) << "round " << round << "\n" << dyn.St;
+  }
+}
+
 }  // namespace
 }  // namespace hbal
