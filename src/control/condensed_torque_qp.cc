@@ -38,6 +38,7 @@ bool CondensedTorqueQp::FindActuatedRows(const Eigen::MatrixXd& st) {
   for (int r = 0; r < n; ++r) {
     if (!driven_[r]) base_row_.push_back(r);
   }
+  gear_inverse_ = gear_.cwiseInverse();
   actuated_block_ = nu > 0;
   for (int i = 1; i < nu; ++i) actuated_block_ &= actuated_row_[i] == actuated_row_[0] + i;
   return true;
@@ -69,6 +70,7 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
         std::memcmp(st_.data(), dyn.St.data(), sizeof(double) * st_.size()) == 0)) {
     st_ = dyn.St;
     structured_ = FindActuatedRows(st_);
+    input_map_.resize(0, 0);  // B̃ made again below
   }
   if (!structured_) return false;
   const int n = static_cast<int>(dyn.M.rows()), nu = static_cast<int>(dyn.St.cols());
@@ -86,7 +88,13 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   }
   const Eigen::Ref<const Eigen::MatrixXd> m_a = Actuated(dyn.M, m_actuated_);
   const Eigen::Ref<const Eigen::MatrixXd> j_a = Actuated(jp, j_actuated_);
-  b_scaled_ = input_map * gear_.cwiseInverse().asDiagonal();
+  // (B̃ is made again only when ÛᵀSᵀ or D change: compared as bytes, like Sᵀ)
+  if (!(input_map_.rows() == input_map.rows() && input_map_.cols() == input_map.cols() &&
+        std::memcmp(input_map_.data(), input_map.data(),
+                    sizeof(double) * input_map.size()) == 0)) {
+    input_map_ = input_map;
+    b_scaled_ = input_map * gear_inverse_.asDiagonal();
+  }
   kt_.resize(n, k + 1);
   kt_.leftCols(k).noalias() = m_a * b_scaled_.transpose();
   kt_.col(k) = terms.qacc_star;
@@ -100,22 +108,21 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   for (int j = 0; j < nb; ++j) at_.col(m + j) = dyn.M.col(base_row_[j]);  // M is symmetric
   row_scale_ = at_.colwise().norm().cwiseInverse().transpose();
   at_ *= row_scale_.asDiagonal();
-  gram_.setZero(p, p);
-  gram_.selfadjointView<Eigen::Lower>().rankUpdate(at_.transpose());
+  gram_.noalias() = at_.transpose() * at_;  // (the general kernel is quicker at these sizes)
   gram_llt_.compute(gram_);
   if (gram_llt_.info() != Eigen::Success) return false;
   const auto l = gram_llt_.matrixL();
   const auto l_diagonal = gram_llt_.matrixLLT().diagonal();
   if (p > 0 && !(l_diagonal.minCoeff() > kRank * l_diagonal.maxCoeff())) return false;
   // [F ζ₁₀] = L⁻¹[A_f c]: F = [0; L_bb⁻¹A_f,b] (L_bb the base rows' diagonal block of L)
-  f_map_.resize(p, nf + 1);
-  f_map_.topLeftCorner(m, nf).setZero();
-  f_map_.col(nf).head(m) = -dyn.Jcdot_qvel;
+  // (F's zero rows are set when the sizes change: nothing else writes them)
+  if (f_map_.rows() != p || f_map_.cols() != nf + 1) f_map_.setZero(p, nf + 1);
+  for (int i = 0; i < m; ++i) f_map_(i, nf) = row_scale_[i] * -dyn.Jcdot_qvel[i];
   for (int j = 0; j < nb; ++j) {
-    f_map_.row(m + j).head(nf) = jp.col(base_row_[j]).transpose();
-    f_map_(m + j, nf) = -dyn.h[base_row_[j]];
+    const double scale = row_scale_[m + j];
+    f_map_.row(m + j).head(nf) = scale * jp.col(base_row_[j]).transpose();
+    f_map_(m + j, nf) = scale * -dyn.h[base_row_[j]];
   }
-  f_map_ = row_scale_.asDiagonal() * f_map_;
   gram_llt_.matrixLLT()
       .bottomRightCorner(nb, nb)
       .triangularView<Eigen::Lower>()

@@ -50,7 +50,7 @@ class CondensedTorqueQp {
   std::vector<int> actuated_row_, base_row_;
   bool actuated_block_ = false;            // actuated_row_ is one run of consecutive rows
   std::vector<char> driven_;
-  Eigen::VectorXd gear_;
+  Eigen::VectorXd gear_, gear_inverse_;
   Eigen::MatrixXd at_;                     // Aᵀ = [M_bᵀ J_Cᵀ], each column scaled to 1
   Eigen::VectorXd row_scale_;
   Eigen::MatrixXd gram_;                   // A Aᵀ = L Lᵀ
@@ -60,6 +60,7 @@ class CondensedTorqueQp {
   // M_aᵀ, J_p's columns, at the actuated rows, when those are not one run (else blocks of the
   // terms' own: Actuated)
   Eigen::MatrixXd m_actuated_, j_actuated_;
+  Eigen::MatrixXd input_map_;              // the ÛᵀSᵀ b_scaled_ was made from
   Eigen::MatrixXd b_scaled_;               // B̃ = ÛᵀSᵀ D⁻¹, D the actuated entries of Sᵀ
   Eigen::MatrixXd kt_;                     // [Kᵀ θ̈*], K = B̃ M_a
   Eigen::MatrixXd rotated_;                // Q₁ᵀ[Kᵀ θ̈*] = [K₁ᵀ t₁]

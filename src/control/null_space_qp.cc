@@ -375,7 +375,10 @@ void NullSpaceQp::AddInequalities(const QuadraticProgram& qp) {
 bool NullSpaceQp::Condense() { return MinimiseUntouched() && Cholesky(&schur_); }
 
 bool NullSpaceQp::MinimiseUntouched() {
-  reduced_hessian_.triangularView<Eigen::StrictlyUpper>() = reduced_hessian_.transpose();
+  // (without equalities Reduce made G = (H + Hᵀ)/2 whole: symmetric to the bit already)
+  if (!NoEqualities()) {
+    reduced_hessian_.triangularView<Eigen::StrictlyUpper>() = reduced_hessian_.transpose();
+  }
   if (rows_reused_) {
     // the rows of the last solve, still whole in touched_rows_: every coordinate touched
     schur_.swap(reduced_hessian_);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -10,6 +11,8 @@
 #include "control/active_set_qp_solver.h"
 #include "control/balance_controller.h"
 #include "control/torque_optimization.h"
+#include "model/constrained_dynamics.h"
+#include "model/contact_surface.h"
 #include "model/robot.h"
 #include "reduction/reduced_model.h"
 #include "test_paths.h"
@@ -81,6 +84,41 @@ TEST(CondensedTorqueQpTest, TorqueLimitsUseTheFullFormulation) {
     EXPECT_EQ(logged.solved.variables(), logged.qp.variables());
     EXPECT_EQ(logged.solution.status, QpStatus::kSolved);
   }
+}
+
+TEST(CondensedTorqueQpTest, ANewInputMapIsTakenAtOnce) {
+  // B̃ = ÛᵀSᵀD⁻¹ is made again only when ÛᵀSᵀ's bytes change: the qp formulated after another
+  // input map must be a fresh formulation's, to the bit (and differ from the first map's, or
+  // the comparison would not show a kept B̃)
+  Robot robot = Robot::Load(testing::HumanoidPath());
+  const mjModel* m = robot.model();
+  const Eigen::VectorXd qpos = robot.PoseQpos("upright");
+  const Eigen::VectorXd qvel = Eigen::VectorXd::Zero(m->nv);
+  const std::vector<int> feet = robot.BodyIds({"left_foot", "right_foot"});
+  const ConstrainedDynamics dyn = ComputeConstrainedDynamics(m, robot.data(), qpos, qvel, feet);
+  const std::vector<ContactSurface> surfaces = FindContactSurfaces(m, robot.data(), feet);
+  TorqueProblemTerms terms;
+  terms.dynamics = &dyn;
+  terms.corner_jacobian = ContactPointJacobian(m, robot.data(), surfaces);
+  terms.u_star = Eigen::VectorXd::LinSpaced(5, -1, 1);
+  terms.qacc_star = Eigen::VectorXd::LinSpaced(m->nv, -0.5, 0.5);
+  terms.w_c = Eigen::VectorXd::Constant(2, 1e-3);
+  terms.contact_points = ContactPointCounts(surfaces);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd first(5, m->nu), second(5, m->nu);
+  for (int i = 0; i < first.size(); ++i) first.data()[i] = normal(rng);
+  for (int i = 0; i < second.size(); ++i) second.data()[i] = normal(rng);
+  const Eigen::VectorXd tau0 = Eigen::VectorXd::Zero(m->nu);
+  const TorqueWeights weights;
+  CondensedTorqueQp kept, fresh, other;
+  ASSERT_TRUE(kept.Formulate(terms, first, tau0, weights));
+  ASSERT_TRUE(kept.Formulate(terms, second, tau0, weights));
+  ASSERT_TRUE(fresh.Formulate(terms, second, tau0, weights));
+  ASSERT_TRUE(other.Formulate(terms, first, tau0, weights));
+  EXPECT_TRUE(kept.qp().H == fresh.qp().H);
+  EXPECT_TRUE(kept.qp().g == fresh.qp().g);
+  EXPECT_FALSE(other.qp().H == fresh.qp().H);
 }
 
 }  // namespace
