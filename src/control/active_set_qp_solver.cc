@@ -15,6 +15,8 @@ using internal::NullSpaceQp;
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// changes of the warm rows, one row each, before the dual method starts from them
+constexpr int kRepairs = 2;
 
 }  // namespace
 
@@ -40,6 +42,28 @@ QpSolution ActiveSetQpSolver::Solve(const QuadraticProgram& qp) {
 const Eigen::VectorXd& ActiveSetQpSolver::NoMultipliers() {
   static const Eigen::VectorXd* none = new Eigen::VectorXd;
   return *none;
+}
+
+bool ActiveSetQpSolver::SolveOnWarmRows(double tolerance) {
+  NullSpaceQp& problem = work_->problem;
+  std::vector<int>& rows = work_->warm_rows;
+  // an active set that changed is mostly a row away from the last one: the row of most negative
+  // multiplier dropped, or the most violated row added, a few times before the dual method
+  for (int attempt = 0; attempt <= kRepairs; ++attempt) {
+    DualMethod::Repair repair;
+    if (work_->dual.SolveOnRows(problem.hessian_factor(), problem.gradient(), &problem.rows(),
+                                &problem.bounds(), rows, tolerance, &repair)) {
+      return true;
+    }
+    if (repair.drop >= 0) {
+      rows.erase(rows.begin() + repair.drop);
+    } else if (repair.add >= 0) {
+      rows.push_back(repair.add);
+    } else {
+      return false;  // dependent rows
+    }
+  }
+  return false;
 }
 
 void ActiveSetQpSolver::SolveInto(const QuadraticProgram& qp, QpSolution* out) {
@@ -87,8 +111,7 @@ void ActiveSetQpSolver::SolveInto(const QuadraticProgram& qp, QpSolution* out) {
       if (problem.row_of_id(id) >= 0) warm_rows.push_back(problem.row_of_id(id));
     }
   }
-  if (!warm || !dual.SolveOnRows(problem.hessian_factor(), problem.gradient(), &problem.rows(),
-                                 &problem.bounds(), warm_rows, 0.5 * tolerance)) {
+  if (!warm || !SolveOnWarmRows(0.5 * tolerance)) {
     dual.Start(problem.hessian_factor(), problem.gradient(), &problem.rows(), &problem.bounds());
     if (warm) {
       for (int row : warm_rows) dual.Force(row);

@@ -43,7 +43,10 @@
 // metric of G⁻¹, as small as the rows are few): when its multipliers are ≥ 0 and no other row
 // is short by more than half the tolerance, it satisfies the optimality conditions and is the
 // solution, with no dual step (what a controller's next qp usually finds: the same contacts
-// loaded, the same pyramid faces active).
+// loaded, the same pyramid faces active). when it is not, the row of most negative multiplier
+// is dropped from those rows (none negative: the most violated row is added) and the minimiser
+// on them tried again, twice at most (a corner that lifts or lands changes the set by a row or
+// two); the dual method starts from the rows as they are left.
 //
 // QpSolution::iterations counts the dual method's steps, each of which adds or drops one row;
 // the warm start's forced rows and drops are not counted (they cost about one step each, less
@@ -104,6 +107,9 @@ class ActiveSetQpSolver : public QpSolver {
  private:
   struct Workspace;  // the buffers of a solve, kept out of this header
   static const Eigen::VectorXd& NoMultipliers();  // what the accessors show unless solved_
+  // the minimiser on the warm rows (work_'s), repaired a row at a time; false: the dual method
+  // starts from the rows as they are left
+  bool SolveOnWarmRows(double tolerance);
 
   ActiveSetQpOptions options_;
   std::unique_ptr<Workspace> work_;

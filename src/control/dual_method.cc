@@ -47,7 +47,11 @@ void DualMethod::Start(const MatrixXd& L, const VectorXd& a, const RowMatrix* C,
 }
 
 bool DualMethod::SolveOnRows(const MatrixXd& L, const VectorXd& a, const RowMatrix* C,
-                             const VectorXd* d, const std::vector<int>& rows, double tolerance) {
+                             const VectorXd* d, const std::vector<int>& rows, double tolerance,
+                             Repair* repair) {
+  Repair none;
+  Repair& fix = repair ? *repair : none;
+  fix = Repair();
   const int n = static_cast<int>(a.size()), q = static_cast<int>(rows.size());
   if (q > n) return false;
   const auto l = L.triangularView<Eigen::Lower>();
@@ -83,8 +87,9 @@ bool DualMethod::SolveOnRows(const MatrixXd& L, const VectorXd& a, const RowMatr
   g.solveInPlace(r);
   g.transpose().solveInPlace(r);  // u
   for (int k = 0; k < q; ++k) {
-    if (!(r[k] >= 0)) return false;
+    if (!(r[k] >= 0) && (fix.drop < 0 || r[k] < r[fix.drop])) fix.drop = k;
   }
+  if (fix.drop >= 0) return false;
   step_ = -w_;
   step_.noalias() += y * r;
   l.transpose().solveInPlace(step_);  // z
@@ -93,8 +98,11 @@ bool DualMethod::SolveOnRows(const MatrixXd& L, const VectorXd& a, const RowMatr
   is_active_.assign(C->rows(), 0);
   for (int k : rows) is_active_[k] = 1;
   for (int j = 0; j < C->rows(); ++j) {
-    if (!is_active_[j] && !(s_[j] >= -tolerance)) return false;
+    if (!is_active_[j] && !(s_[j] >= -tolerance) && (fix.add < 0 || s_[j] < s_[fix.add])) {
+      fix.add = j;
+    }
   }
+  if (fix.add >= 0) return false;
   // the method's state, as a run ending on these rows leaves it (but J and R, not made)
   C_ = C;
   d_ = d;

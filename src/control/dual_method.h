@@ -25,9 +25,15 @@ class DualMethod {
   // the minimiser with the given rows held as equalities, taken as the qp's when it is: its
   // multipliers ≥ 0 and no other row short by more than tolerance. a warm start whose active set
   // has not changed needs no factorisation of J then; false when the rows depend on each other
-  // (as Force would find) or the minimiser fails either test: call Start then
+  // (as Force would find) or the minimiser fails either test: call Start then, or try again
+  // with the rows changed as *repair says (when it is not null): the position in rows of the
+  // most negative multiplier to drop (drop ≥ 0), else the most violated row to add (add ≥ 0)
+  struct Repair {
+    int drop = -1, add = -1;
+  };
   bool SolveOnRows(const Eigen::MatrixXd& L, const Eigen::VectorXd& a, const RowMatrix* C,
-                   const Eigen::VectorXd* d, const std::vector<int>& rows, double tolerance);
+                   const Eigen::VectorXd* d, const std::vector<int>& rows, double tolerance,
+                   Repair* repair = nullptr);
   // puts row j in the active set without a step; false when it depends on the active rows
   bool Force(int j);
   // z and the multipliers of the minimiser on the active set, after dropping the row of most

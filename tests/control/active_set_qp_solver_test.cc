@@ -604,6 +604,36 @@ TEST(ActiveSetQpSolverTest, WarmStartsOnKeptAndChangedActiveSetsMatchCold) {
   EXPECT_GE(changed, 5);
 }
 
+// the warm rows repaired a row at a time: projections of targets t onto x ≤ 1 whose clamped set
+// gains a coordinate (the most violated row added), then loses one (the most negative
+// multiplier dropped), then changes by one of each. every solve is the cold solver's minimiser
+// and takes no dual step (iterations 0): without the repair the dual method would start from
+// the old rows (one step for each added row)
+TEST(ActiveSetQpSolverTest, WarmRowsRepairedARowAtATimeTakeNoDualStep) {
+  const int n = 4;
+  QuadraticProgram qp = EmptyProblem(MatrixXd::Identity(n, n), VectorXd::Zero(n));
+  qp.upper.setConstant(1);
+  ActiveSetQpSolver warm;
+  ActiveSetQpOptions cold_options;
+  cold_options.warm_start = false;
+  ActiveSetQpSolver cold(cold_options);
+  const std::vector<std::vector<double>> targets = {
+      {2, 0.5, 0.5, 0.5},   // x₀ clamped
+      {2, 3, 0.5, 0.5},     // and x₁: the most violated row added
+      {0.5, 3, 0.5, 0.5},   // x₀ freed: its multiplier negative, dropped
+      {0.5, 0.5, 4, 0.5}};  // x₁ freed, x₂ clamped: one of each
+  for (size_t i = 0; i < targets.size(); ++i) {
+    qp.g = -Eigen::Map<const VectorXd>(targets[i].data(), n);
+    const QpSolution a = warm.Solve(qp);
+    const QpSolution b = cold.Solve(qp);
+    ASSERT_EQ(a.status, QpStatus::kSolved) << i;
+    ASSERT_EQ(b.status, QpStatus::kSolved) << i;
+    // a clamp: exact to rounding
+    EXPECT_LT((a.x - b.x).lpNorm<Eigen::Infinity>(), 1e-14) << i;
+    if (i > 0) EXPECT_EQ(a.iterations, 0) << i;
+  }
+}
+
 TEST(ActiveSetQpSolverTest, WarmStartAfterAJumpMatchesCold) {
   ActiveSetQpSolver warm;
   ActiveSetQpOptions cold_options;
