@@ -116,7 +116,10 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   if (p > 0 && !(l_diagonal.minCoeff() > kRank * l_diagonal.maxCoeff())) return false;
   // [F ζ₁₀] = L⁻¹[A_f c]: F = [0; L_bb⁻¹A_f,b] (L_bb the base rows' diagonal block of L)
   // (F's zero rows are set when the sizes change: nothing else writes them)
-  if (f_map_.rows() != p || f_map_.cols() != nf + 1) f_map_.setZero(p, nf + 1);
+  if (f_map_.rows() != p || f_map_.cols() != nf + 1 || zero_rows_ != m) {
+    f_map_.setZero(p, nf + 1);
+    zero_rows_ = m;
+  }
   for (int i = 0; i < m; ++i) f_map_(i, nf) = row_scale_[i] * -dyn.Jcdot_qvel[i];
   for (int j = 0; j < nb; ++j) {
     const double scale = row_scale_[m + j];

@@ -57,6 +57,7 @@ class CondensedTorqueQp {
   Eigen::LLT<Eigen::MatrixXd> gram_llt_;
   Eigen::MatrixXd f_map_;                  // [F ζ₁₀ − t₁], F = L⁻¹A_f: ζ₁ = ζ₁₀ + F f
   Eigen::VectorXd zeta10_;
+  int zero_rows_ = -1;                     // J_C's rows, f_map_'s zero block
   // M_aᵀ, J_p's columns, at the actuated rows, when those are not one run (else blocks of the
   // terms' own: Actuated)
   Eigen::MatrixXd m_actuated_, j_actuated_;
