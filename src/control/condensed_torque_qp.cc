@@ -1,12 +1,12 @@
 #include "control/condensed_torque_qp.h"
 
 #include <cmath>
-#include <cstring>
 #include <limits>
 
 #include <Eigen/SVD>
 
 #include "control/torque_optimization.h"
+#include "model/bit_equal.h"
 
 namespace hbal {
 namespace {
@@ -64,10 +64,7 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
     return false;
   }
   // Sᵀ of joint motors is the same every step
-  // (compared as bytes: one pass, where == compares entry by entry; a ±0 that differs in its
-  // sign only finds the rows again)
-  if (!(st_.rows() == dyn.St.rows() && st_.cols() == dyn.St.cols() &&
-        std::memcmp(st_.data(), dyn.St.data(), sizeof(double) * st_.size()) == 0)) {
+  if (!BitEqual(st_, dyn.St)) {
     st_ = dyn.St;
     structured_ = FindActuatedRows(st_);
     input_map_.resize(0, 0);  // B̃ made again below
@@ -88,10 +85,8 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   }
   const Eigen::Ref<const Eigen::MatrixXd> m_a = Actuated(dyn.M, m_actuated_);
   const Eigen::Ref<const Eigen::MatrixXd> j_a = Actuated(jp, j_actuated_);
-  // (B̃ is made again only when ÛᵀSᵀ or D change: compared as bytes, like Sᵀ)
-  if (!(input_map_.rows() == input_map.rows() && input_map_.cols() == input_map.cols() &&
-        std::memcmp(input_map_.data(), input_map.data(),
-                    sizeof(double) * input_map.size()) == 0)) {
+  // (B̃ is made again only when ÛᵀSᵀ or D change)
+  if (!BitEqual(input_map_, input_map)) {
     input_map_ = input_map;
     b_scaled_ = input_map * gear_inverse_.asDiagonal();
   }

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "control/qp.h"
 #include "control/qp_linear_algebra.h"
+#include "model/bit_equal.h"
 
 namespace hbal {
 namespace internal {
@@ -297,12 +297,8 @@ void NullSpaceQp::Reduce(const QuadraticProgram& qp) {
 }
 
 bool NullSpaceQp::SameInequalities(const QuadraticProgram& qp) const {
-  auto same = [](const auto& a, const auto& b) {
-    return a.rows() == b.rows() && a.cols() == b.cols() &&
-           std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
-  };
-  return same(qp.A_in, kept_a_in_) && same(qp.b_in, kept_b_in_) &&
-         same(qp.lower, kept_lower_) && same(qp.upper, kept_upper_);
+  return BitEqual(qp.A_in, kept_a_in_) && BitEqual(qp.b_in, kept_b_in_) &&
+         BitEqual(qp.lower, kept_lower_) && BitEqual(qp.upper, kept_upper_);
 }
 
 void NullSpaceQp::AddInequalities(const QuadraticProgram& qp) {

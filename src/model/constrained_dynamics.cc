@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <utility>
 #include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "model/bit_equal.h"
 #include "model/equality_constraints.h"
 #include "model/error.h"
 
@@ -195,10 +195,8 @@ void ReadEquationOfMotion(const mjModel* m, const mjData* d, Eigen::Ref<const Ei
   }
   // eq. (5): generalized force = actuator_momentᵀ · actuator force
   // (a row-major nu x nv is Sᵀ's column-major layout: copied only when its bytes change)
-  if (!(dyn.St.rows() == nv && dyn.St.cols() == nu &&
-        std::memcmp(dyn.St.data(), d->actuator_moment, sizeof(double) * nu * nv) == 0)) {
-    dyn.St = Eigen::Map<const RowMatrix>(d->actuator_moment, nu, nv).transpose();
-  }
+  const Eigen::Map<const Eigen::MatrixXd> st(d->actuator_moment, nv, nu);
+  if (!BitEqual(dyn.St, st)) dyn.St = st;
   ContactJacobian(m, d, contact_bodies, &dyn.Jc);
   if (all) ContactJacobianRate(m, d, contact_bodies, &dyn.Jcdot_qvel);
   dyn.equality_rows = 0;

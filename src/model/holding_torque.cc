@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <utility>
 
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
+#include "model/bit_equal.h"
 #include "model/constrained_dynamics.h"
 #include "model/nnls.h"
 #include "model/contact_surface.h"
@@ -41,9 +41,7 @@ struct ActuationFactors {
 
 const ActuationFactors& FactorsOf(const Eigen::MatrixXd& st) {
   thread_local ActuationFactors factors;
-  const bool same = factors.st.rows() == st.rows() && factors.st.cols() == st.cols() &&
-                    std::memcmp(factors.st.data(), st.data(), sizeof(double) * st.size()) == 0;
-  if (same && factors.st.size() > 0) return factors;
+  if (BitEqual(factors.st, st) && factors.st.size() > 0) return factors;
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(st, Eigen::ComputeFullU);
   svd.setThreshold(1e-9);
   factors.z = svd.matrixU().rightCols(st.rows() - svd.rank());
