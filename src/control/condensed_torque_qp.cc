@@ -89,21 +89,25 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   if (!BitEqual(input_map_, input_map)) {
     input_map_ = input_map;
     b_scaled_ = input_map * gear_inverse_.asDiagonal();
+    b_scaled_t_ = b_scaled_.transpose();
+    b_negated_ = -b_scaled_;
   }
   kt_.resize(n, k + 1);
-  kt_.leftCols(k).noalias() = m_a * b_scaled_.transpose();
+  kt_product_.Run(m_a, b_scaled_t_, kt_.leftCols(k));
   kt_.col(k) = terms.qacc_star;
 
   // A θ̈ = c + A_f f with A = [J_C; M_b]: J_C θ̈ = −J̇_C θ̇ (eq. 6), M_b θ̈ = J_p,bᵀ f − h_b
-  // (eq. 4), every row scaled to |A_i| = 1. A Aᵀ = L Lᵀ makes Q₁ = AᵀL⁻ᵀ orthonormal with
+  // (eq. 4), every row scaled to |A_i| = 1 (A kept as it is, not Aᵀ: its products are then the
+  // kernels' own, A Aᵀ and A[Kᵀ θ̈*]). A Aᵀ = L Lᵀ makes Q₁ = AᵀL⁻ᵀ orthonormal with
   // Aᵀ = Q₁Lᵀ, so ζ₁ = Q₁ᵀθ̈ = L⁻¹(c + A_f f); Q₁ is never formed. J_C's rows come first: A_f is
   // zero on them, so F = L⁻¹A_f is zero there too and only the base rows' corner of L is solved
-  at_.resize(n, p);
-  at_.leftCols(m) = dyn.Jc.transpose();
-  for (int j = 0; j < nb; ++j) at_.col(m + j) = dyn.M.col(base_row_[j]);  // M is symmetric
-  row_scale_ = at_.colwise().norm().cwiseInverse().transpose();
-  at_ *= row_scale_.asDiagonal();
-  gram_.noalias() = at_.transpose() * at_;  // (the general kernel is quicker at these sizes)
+  a_.resize(p, n);
+  a_.topRows(m) = dyn.Jc;
+  for (int j = 0; j < nb; ++j) a_.row(m + j) = dyn.M.col(base_row_[j]).transpose();  // symmetric
+  row_scale_ = a_.rowwise().norm().cwiseInverse();
+  a_.array().colwise() *= row_scale_.array();
+  gram_.resize(p, p);
+  gram_product_.Run(a_, a_, gram_);
   gram_llt_.compute(gram_);
   if (gram_llt_.info() != Eigen::Success) return false;
   const auto l = gram_llt_.matrixL();
@@ -137,7 +141,8 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   zeta10_ = f_map_.col(nf);
   // Q₁ᵀ[Kᵀ θ̈*] = [K₁ᵀ t₁]; with Q₂ the rest of an orthonormal basis, U_w = K Q₂ and t₂ = Q₂ᵀθ̈*
   // are needed only in [U_w t₂]ᵀ[U_w t₂] = [Kᵀ θ̈*]ᵀ[Kᵀ θ̈*] − [K₁ᵀ t₁]ᵀ[K₁ᵀ t₁]
-  rotated_.noalias() = at_.transpose() * kt_;
+  rotated_.resize(p, k + 1);
+  rotated_product_.Run(a_, kt_, rotated_);
   l.solveInPlace(rotated_);
   const auto t1 = rotated_.col(k);
   gram_k_.noalias() = kt_.transpose() * kt_;
@@ -146,8 +151,10 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   // ÛᵀSᵀτ = U_w ζ₂ + U_f f + u₀; with ū = u* + ÛᵀSᵀτ₀ (eq. 30), s = U_f f + δ is the residual at
   // the best ζ₂ − t₂ = −U_wᵀN s / W_a, where it costs ½sᵀN s. [U_f δ] = K₁[F ζ₁₀] − B̃[J_p,aᵀ 0]
   // + (0, B̃h_a − ū + U_w t₂)
-  u_f_.noalias() = rotated_.leftCols(k).transpose() * f_map_;
-  u_f_.leftCols(nf).noalias() -= b_scaled_ * j_a.transpose();
+  rotated_t_ = rotated_.leftCols(k).transpose();
+  u_f_.resize(k, nf + 1);
+  u_f_product_.Run(rotated_t_, f_map_, u_f_);
+  input_product_.Run(b_negated_, j_a, u_f_.leftCols(nf));
   // h_a entry by entry (an indexed view would copy actuated_row_); Expand uses it too
   h_actuated_.resize(nu);
   for (int i = 0; i < nu; ++i) h_actuated_[i] = dyn.h[actuated_row_[i]];
@@ -165,11 +172,13 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   // ½fᵀH f + gᵀf: H = W_a FᵀF + U_fᵀN U_f + W_c, g = W_a Fᵀ(ζ₁₀ − t₁) + U_fᵀN δ (eq. 29), as the
   // first nf rows and the last row of W_a[F ζ₁₀−t₁]ᵀ[F ζ₁₀−t₁] + [U_f δ]ᵀN[U_f δ]; F is zero on
   // J_C's rows, so the first term sums over the base rows only (h_'s last diagonal entry, which
-  // would need the others, is not used). whole products: at these sizes Eigen's general kernel
-  // is quicker than its triangular rank update
+  // would need the others, is not used): h_ = GᵀG with G = [√W_a F_b; V], both triangles
   f_map_.col(nf) -= t1;
-  h_.noalias() = w_a_ * f_map_.bottomRows(nb).transpose() * f_map_.bottomRows(nb);
-  h_.noalias() += v_.transpose() * v_;
+  g_t_.resize(nf + 1, nb + k);
+  g_t_.leftCols(nb) = std::sqrt(w_a_) * f_map_.bottomRows(nb).transpose();
+  g_t_.rightCols(k) = v_.transpose();
+  h_.resize(nf + 1, nf + 1);
+  hessian_product_.Run(g_t_, g_t_, h_);
   Eigen::MatrixXd& h = qp_.H;
   h = h_.topLeftCorner(nf, nf);
   PointForceWeights(terms, &point_weights_);
@@ -215,12 +224,12 @@ void CondensedTorqueQp::Expand(const TorqueProblemTerms& terms, const Eigen::Vec
   scratch_ /= w_a_;
   *qacc = kt_.col(k);
   qacc->noalias() -= kt_.leftCols(k) * scratch_;
-  zeta_.noalias() = at_.transpose() * *qacc;
+  zeta_.noalias() = a_ * *qacc;
   l.solveInPlace(zeta_);
   zeta_ = zeta10_ - zeta_;
   zeta_.noalias() += f_map_.leftCols(nf) * f;
   l.transpose().solveInPlace(zeta_);
-  qacc->noalias() += at_ * zeta_;
+  qacc->noalias() += a_.transpose() * zeta_;
   tau->noalias() = Actuated(dyn.M, m_actuated_).transpose() * *qacc;
   *tau += h_actuated_;
   tau->noalias() -= Actuated(jp, j_actuated_).transpose() * f;

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 
 #include "control/qp.h"
+#include "control/small_product.h"
 
 namespace hbal {
 
@@ -51,7 +52,7 @@ class CondensedTorqueQp {
   bool actuated_block_ = false;            // actuated_row_ is one run of consecutive rows
   std::vector<char> driven_;
   Eigen::VectorXd gear_, gear_inverse_;
-  Eigen::MatrixXd at_;                     // Aᵀ = [M_bᵀ J_Cᵀ], each column scaled to 1
+  Eigen::MatrixXd a_;                      // A = [J_C; M_b], each row scaled to 1
   Eigen::VectorXd row_scale_;
   Eigen::MatrixXd gram_;                   // A Aᵀ = L Lᵀ
   Eigen::LLT<Eigen::MatrixXd> gram_llt_;
@@ -63,11 +64,21 @@ class CondensedTorqueQp {
   Eigen::MatrixXd m_actuated_, j_actuated_;
   Eigen::MatrixXd input_map_;              // the ÛᵀSᵀ b_scaled_ was made from
   Eigen::MatrixXd b_scaled_;               // B̃ = ÛᵀSᵀ D⁻¹, D the actuated entries of Sᵀ
+  Eigen::MatrixXd b_scaled_t_, b_negated_;  // B̃ᵀ, −B̃
   Eigen::MatrixXd kt_;                     // [Kᵀ θ̈*], K = B̃ M_a
   Eigen::MatrixXd rotated_;                // Q₁ᵀ[Kᵀ θ̈*] = [K₁ᵀ t₁]
+  Eigen::MatrixXd rotated_t_;              // K₁
   Eigen::MatrixXd gram_k_;                 // [U_w t₂]ᵀ[U_w t₂]
   Eigen::MatrixXd u_f_, v_, n_inverse_;    // [U_f δ], L_N⁻¹[U_f δ], N⁻¹ = I/W_u + U_wU_wᵀ/W_a
+  Eigen::MatrixXd g_t_;                    // Gᵀ, h_ = Gᵀ G
   Eigen::MatrixXd h_;                      // H and gᵀ below it (lower triangle)
+  // the products of every Formulate (small_product.h)
+  SmallProduct kt_product_;                                  // M_a B̃ᵀ
+  SmallProduct gram_product_{SmallProduct::Right::kTransposed};  // A Aᵀ
+  SmallProduct rotated_product_;                             // A [Kᵀ θ̈*]
+  SmallProduct u_f_product_;                                 // K₁[F ζ₁₀ − t₁]
+  SmallProduct input_product_{SmallProduct::Right::kTransposed, true};  // − B̃ J_p,aᵀ
+  SmallProduct hessian_product_{SmallProduct::Right::kTransposed};      // Gᵀ G
   Eigen::LLT<Eigen::MatrixXd> n_llt_;
   Eigen::VectorXd scratch_, zeta_;
   Eigen::VectorXd h_actuated_, point_weights_;  // h_a; W_c per point force
