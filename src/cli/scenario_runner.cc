@@ -123,13 +123,15 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   // a generated robot is kept beside its run: hbal info, derive and a renderer can open it
   if (!scenario.robot_xml.empty()) WriteFileAtomically(folder.File("robot.xml"), scenario.robot_xml);
 
-  // a robot without a floor gets one (robot: {floor: auto}, the default): say so
-  if (scenario.robot_xml.empty() && scenario.floor == FloorMode::kAuto &&
-      LoadScenarioRobot(scenario).floor_added) {
-    std::printf("%s: floor added: %s has no floor (robot: {floor: none} refuses one)\n",
-                scenario.name.c_str(), scenario.robot.c_str());
-  }
   RunCallbacks callbacks;
+  // a robot without a floor gets one (robot: {floor: auto}, the default): say so, when the run
+  // has loaded it (loading it here too cost a second compile of the model)
+  callbacks.on_robot_loaded = [&scenario](bool floor_added) {
+    if (floor_added) {
+      std::printf("%s: floor added: %s has no floor (robot: {floor: none} refuses one)\n",
+                  scenario.name.c_str(), scenario.robot.c_str());
+    }
+  };
   // trajectory.csv streams to its temporary as the run goes: memory bounded in duration
   std::unique_ptr<TrajectoryCsvWriter> trajectory;
   callbacks.keep_trajectory = false;

@@ -106,11 +106,13 @@ void FailAt(const Scenario& scenario, int line, const std::string& message) {
 
 std::unique_ptr<QpSolver> MakeSolver(const std::string& name) { return MakeQpSolver(name); }
 
-RunSetup BuildRunSetup(const Scenario& scenario) {
+RunSetup BuildRunSetup(const Scenario& scenario,
+                       const std::function<void(bool floor_added)>& on_robot_loaded) {
   InstallMujocoErrorHandler();
   LoadedRobot loaded = LoadScenarioRobot(scenario);
   RunSetup setup(std::move(loaded.robot));
   setup.floor_added = loaded.floor_added;
+  if (on_robot_loaded) on_robot_loaded(setup.floor_added);
   const mjModel* m = setup.robot.model();
   if (m->njnt == 0 || m->jnt_type[0] != mjJNT_FREE) {
     throw Error(scenario.robot + ": the robot needs a free joint as its first joint");

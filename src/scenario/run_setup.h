@@ -4,6 +4,7 @@
 #ifndef HBAL_SCENARIO_RUN_SETUP_H_
 #define HBAL_SCENARIO_RUN_SETUP_H_
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -38,8 +39,10 @@ struct RunSetup {
   std::optional<ControllerSequence> sequence;
 };
 
-// throws Error naming the scenario file and line for names and orders the robot lacks
-RunSetup BuildRunSetup(const Scenario& scenario);
+// throws Error naming the scenario file and line for names and orders the robot lacks;
+// on_robot_loaded is called once the robot is loaded, before the controllers are built
+RunSetup BuildRunSetup(const Scenario& scenario,
+                       const std::function<void(bool floor_added)>& on_robot_loaded = {});
 
 // the scenario's robot: its mjcf file, or the generated text; errors name the scenario
 LoadedRobot LoadScenarioRobot(const Scenario& scenario);

@@ -251,7 +251,7 @@ class Loop {
 }  // namespace
 
 RunResult RunScenario(const Scenario& scenario, const RunCallbacks& callbacks) {
-  RunSetup setup = BuildRunSetup(scenario);
+  RunSetup setup = BuildRunSetup(scenario, callbacks.on_robot_loaded);
   RunResult result;
   Loop loop(scenario, setup, callbacks, &result);
   // the run's own measurements, the expectations', the trajectory

@@ -119,6 +119,9 @@ struct RunCallbacks {
   std::function<void(const std::vector<std::string>& columns)> on_columns;
   std::function<void(const std::vector<double>& row)> on_row;
   bool keep_trajectory = true;  // RunResult::trajectory holds every row
+  // once the robot is loaded (floor_added: the model had no floor, one was added), before the
+  // controllers are built
+  std::function<void(bool floor_added)> on_robot_loaded;
 };
 
 // runs the whole duration; once the robot has fallen the controller is switched off (zero

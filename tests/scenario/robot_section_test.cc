@@ -1,5 +1,9 @@
 // a scenario's robot section: a file with its floor and roles (issue 17), read and run.
+#include <fstream>
+#include <regex>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -90,6 +94,29 @@ TEST(RobotSectionTest, MujocosHumanoidBuildsAtTheStandPose) {
   EXPECT_FALSE(setup.floor_added);  // it has its own
   ASSERT_EQ(setup.models.size(), 1u);
   EXPECT_EQ(setup.models[0].rank, 15);
+}
+
+// the run's own load of the robot says whether a floor was added (hbal run prints it: it loaded
+// the model a second time for that before), once, before the controllers are built
+TEST(RobotSectionTest, TheRunsOwnLoadSaysWhetherAFloorWasAdded) {
+  std::ifstream in(testing::HumanoidPath());
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string floorless =
+      std::regex_replace(text.str(), std::regex("<geom name=\"floor\"[^>]*/>"), "");
+  ASSERT_NE(floorless, text.str());
+  static const testing::ScopedTempDir folder("robot_section_floorless");
+  const std::string robot = folder.Write("floorless.xml", floorless);
+  for (const std::string& file : {testing::HumanoidPath(), robot}) {
+    std::vector<bool> calls;
+    const RunSetup setup = BuildRunSetup(LoadScenario(Write(file)), [&](bool floor_added) {
+      calls.push_back(floor_added);
+    });
+    ASSERT_EQ(calls.size(), 1u) << file;
+    EXPECT_EQ(calls[0], file == robot) << file;
+    EXPECT_EQ(setup.floor_added, file == robot) << file;
+    EXPECT_EQ(setup.models.size(), 1u);  // and the controllers built after it
+  }
 }
 
 }  // namespace
