@@ -15,14 +15,20 @@ hbal_stage(model PUBLIC mujoco::mujoco Eigen3::Eigen)
 hbal_stage(reduction PUBLIC hbal_model PRIVATE nlohmann_json::nlohmann_json)
 # libxsmm's generated kernels for a tick's small products (control/small_product.h): its static
 # library calls a blas of its own where it makes no kernel, the system's here (never libxsmm's
-# no-blas stubs, whose dgemm_ would stand in for ipopt's)
-find_library(XSMM_LIBRARY xsmm REQUIRED)
-find_path(XSMM_INCLUDE_DIR libxsmm.h REQUIRED)
-find_package(BLAS REQUIRED)
-find_package(Threads REQUIRED)
-hbal_stage(control PUBLIC hbal_reduction PRIVATE PkgConfig::IPOPT ${XSMM_LIBRARY} BLAS::BLAS
-           Threads::Threads ${CMAKE_DL_LIBS} m)
-target_include_directories(hbal_control PRIVATE ${XSMM_INCLUDE_DIR})
+# no-blas stubs, whose dgemm_ would stand in for ipopt's). debian packages it for amd64 only:
+# elsewhere the products are eigen's
+find_library(XSMM_LIBRARY xsmm)
+find_path(XSMM_INCLUDE_DIR libxsmm.h)
+hbal_stage(control PUBLIC hbal_reduction PRIVATE PkgConfig::IPOPT)
+if(XSMM_LIBRARY AND XSMM_INCLUDE_DIR)
+  find_package(BLAS REQUIRED)
+  find_package(Threads REQUIRED)
+  target_link_libraries(hbal_control PRIVATE ${XSMM_LIBRARY} BLAS::BLAS Threads::Threads
+                        ${CMAKE_DL_LIBS} m)
+  target_include_directories(hbal_control PRIVATE ${XSMM_INCLUDE_DIR})
+  target_compile_definitions(hbal_control PRIVATE HBAL_WITH_LIBXSMM=1)
+endif()
+message(STATUS "libxsmm kernels for the tick's products: ${XSMM_LIBRARY}")
 hbal_stage(scenario PUBLIC hbal_control PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 # osmesa alone: mujoco's gl loader finds the library already in the process; no libGL
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

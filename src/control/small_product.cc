@@ -3,11 +3,19 @@
 #include <algorithm>
 #include <string>
 
+// set by src/CMakeLists.txt where libxsmm is found
+#ifndef HBAL_WITH_LIBXSMM
+#define HBAL_WITH_LIBXSMM 0
+#endif
+#if HBAL_WITH_LIBXSMM
 #include <libxsmm.h>
+#endif
 
 #include "model/error.h"
 
 namespace hbal {
+
+bool SmallProduct::Available() { return HBAL_WITH_LIBXSMM; }
 
 void SmallProduct::Run(const Eigen::Ref<const Eigen::MatrixXd>& a,
                        const Eigen::Ref<const Eigen::MatrixXd>& b, Eigen::Ref<Eigen::MatrixXd> c) {
@@ -23,6 +31,7 @@ void SmallProduct::Run(const Eigen::Ref<const Eigen::MatrixXd>& a,
   if (!std::equal(shape, shape + 6, shape_)) {
     std::copy(shape, shape + 6, shape_);
     kernel_ = nullptr;
+#if HBAL_WITH_LIBXSMM
     // libxsmm's strides must cover its rows: a block of one column can report less
     if (m > 0 && n > 0 && k > 0 && shape[3] >= m && shape[4] >= (transposed_ ? n : k) &&
         shape[5] >= m) {
@@ -39,6 +48,7 @@ void SmallProduct::Run(const Eigen::Ref<const Eigen::MatrixXd>& a,
           mnk[0], mnk[1], mnk[2], &strides[0], &strides[1], &strides[2], &alpha, &beta, &flags,
           &prefetch));
     }
+#endif
   }
   if (kernel_) {
     kernel_(a.data(), b.data(), c.data());

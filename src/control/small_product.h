@@ -21,6 +21,8 @@ class SmallProduct {
            Eigen::Ref<Eigen::MatrixXd> c);
   // a kernel of libxsmm's does the shape of the last Run (false: Eigen's product did)
   bool generated() const { return kernel_ != nullptr; }
+  // this build has libxsmm (debian's amd64 package; elsewhere every product is eigen's)
+  static bool Available();
 
  private:
   using Kernel = void (*)(const double*, const double*, double*, ...);

@@ -28,6 +28,12 @@ void ExpectProductWithin(const MatrixXd& got, const MatrixXd& expected, const Ma
   }
 }
 
+// tools/install-deps.sh installs libxsmm-dev on debian amd64: a build there without it lost the
+// tick's kernels silently
+#if defined(__x86_64__)
+TEST(SmallProductTest, LibxsmmIsBuiltInOnAmd64) { EXPECT_TRUE(SmallProduct::Available()); }
+#endif
+
 // the tick's shapes: M_a B̃ᵀ (38 x 5 over 32), A Aᵀ (18 x 18 over 38), A[Kᵀ θ̈*], GᵀG
 TEST(SmallProductTest, IsEigensProductOnTheTicksShapes) {
   struct Shape {
@@ -44,7 +50,8 @@ TEST(SmallProductTest, IsEigensProductOnTheTicksShapes) {
     MatrixXd c(s.m, s.n);
     product.Run(a, b, c);
     SCOPED_TRACE(testing::Message() << s.m << " x " << s.n << " over " << s.k);
-    EXPECT_TRUE(product.generated());  // this machine has AVX2 (x86-64-v3): libxsmm's kernel
+    // libxsmm makes a kernel for each of these wherever it is built in (debian amd64)
+    EXPECT_EQ(product.generated(), SmallProduct::Available());
     ExpectProductWithin(c, a * b_as_is, a.cwiseAbs() * b_as_is.cwiseAbs(), s.k);
   }
 }
