@@ -16,7 +16,8 @@ class SmallProduct {
   explicit SmallProduct(Right right = Right::kAsIs, bool accumulate = false)
       : transposed_(right == Right::kTransposed), accumulate_(accumulate) {}
   // c = a b (a bᵀ when kTransposed), or c += that when accumulate; column-major operands
-  // (blocks of a matrix keep its stride); throws hbal::Error when the sizes do not agree
+  // (blocks of a matrix keep its stride), c not overlapping a or b; throws hbal::Error when the
+  // sizes do not agree
   void Run(const Eigen::Ref<const Eigen::MatrixXd>& a, const Eigen::Ref<const Eigen::MatrixXd>& b,
            Eigen::Ref<Eigen::MatrixXd> c);
   // a kernel of libxsmm's does the shape of the last Run (false: Eigen's product did)
