@@ -53,7 +53,6 @@ BalanceController::BalanceController(const Robot& robot, const ReducedModel& mod
                                      const ControlParameters& parameters,
                                      std::unique_ptr<QpSolver> solver)
     : m_(robot.model()),
-      scratch_(robot.MakeData()),
       model_(model),
       parameters_(parameters),
       contact_bodies_(robot.BodyIds(model.contacts)),
@@ -64,10 +63,13 @@ BalanceController::BalanceController(const Robot& robot, const ReducedModel& mod
       optimizer_(model.input_map, model.tau0, WeightsOf(parameters), std::move(solver)),
       reference_(model.qpos0),
       last_tau_(model.tau0) {
-  // the soles at the nominal pose, carried with the feet every step
-  mju_copy(scratch_->qpos, model.qpos0.data(), m_->nq);
-  mj_kinematics(m_, scratch_.get());
-  surfaces_ = FindContactSurfaces(m_, scratch_.get(), contact_bodies_);
+  // the soles at the nominal pose, carried with the feet every step (on a data of the
+  // constructor's own, freed after it: scratch_ is made only if a Step redoes the kinematics)
+  MjDataPtr setup = robot.MakeData();
+  if (!setup) throw Error("controller: mujoco could not allocate mjData");
+  mju_copy(setup->qpos, model.qpos0.data(), m_->nq);
+  mj_kinematics(m_, setup.get());
+  surfaces_ = FindContactSurfaces(m_, setup.get(), contact_bodies_);
   terms_.w_c = Eigen::VectorXd::Constant(model.contacts.size(), parameters.w_c);
   terms_.contact_points = ContactPointCounts(surfaces_);
   if (parameters.controller == "mpc") {
@@ -79,7 +81,7 @@ BalanceController::BalanceController(const Robot& robot, const ReducedModel& mod
     options.joint_margin = parameters.mpc.joint_margin;
     mpc_ = std::make_unique<LinearMpc>(
         model.A, model.B, lqr_, LqrInputWeight(parameters, model.k),
-        LinearizeContactLimits(m_, scratch_.get(), model, options), parameters.mpc);
+        LinearizeContactLimits(m_, setup.get(), model, options), parameters.mpc);
   } else if (parameters.controller != "lqr") {
     throw Error("controller must be lqr or mpc, not '" + parameters.controller + "'");
   }
@@ -122,6 +124,10 @@ void BalanceController::Step(const mjData* measured, bool forwarded, ControlStep
   if (forwarded) {
     EquationOfMotionFromData(m_, measured, contact_bodies_, &dynamics_);
   } else {
+    if (!scratch_) {
+      scratch_.reset(mj_makeData(m_));
+      if (!scratch_) throw Error("controller: mujoco could not allocate mjData");
+    }
     Eigen::Map<const Eigen::VectorXd> qpos(measured->qpos, m_->nq);
     ComputeConstrainedDynamics(m_, scratch_.get(), qpos, qvel, contact_bodies_,
                                DynamicsTerms::kEquationOfMotion, &dynamics_);

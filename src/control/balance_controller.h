@@ -86,7 +86,7 @@ class BalanceController {
 
  private:
   const mjModel* m_;
-  MjDataPtr scratch_;
+  MjDataPtr scratch_;  // made at the first Step(d, false): the run loop's (d, true) never needs it
   ReducedModel model_;
   ControlParameters parameters_;
   std::vector<int> contact_bodies_;

@@ -73,16 +73,13 @@ class Loop {
         dt_(m_->opt.timestep),
         steps_(std::lround(scenario.duration / dt_)),
         solver_check_(&MakeSolver, scenario.solver_check, dt_) {
-    const Robot& robot = setup.robot;
     result_.timestep = dt_;
     result_.models = setup.models;
     result_.solver = scenario.controllers[0].solver;
     const Eigen::VectorXd& initial = setup.initial_qpos;
-    {
-      MjDataPtr scratch = robot.MakeData();
-      result_.capture_omega =
-          ComputeSupportMargins(m_, scratch.get(), initial, setup.contact_sets[0]).lipm_omega;
-    }
+    // (on the robot's own scratch data: the set-up is done with it)
+    result_.capture_omega =
+        ComputeSupportMargins(m_, setup.robot.data(), initial, setup.contact_sets[0]).lipm_omega;
     mju_copy(d_->qpos, initial.data(), m_->nq);
     mju_zero(d_->qvel, m_->nv);
     mj_forward(m_, d_);
