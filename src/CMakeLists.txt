@@ -15,7 +15,7 @@ hbal_stage(model PUBLIC mujoco::mujoco Eigen3::Eigen)
 hbal_stage(reduction PUBLIC hbal_model PRIVATE nlohmann_json::nlohmann_json)
 # libxsmm's generated kernels for a tick's small products (control/small_product.h): its static
 # library calls a blas of its own where it makes no kernel, the system's here (never libxsmm's
-# no-blas stubs, whose dgemm_ would stand in for ipopt's). debian packages it for amd64 only:
+# libxsmmnoblas, whose dgemm_ would stand in for ipopt's). debian packages it for amd64 only:
 # elsewhere the products are eigen's
 find_library(XSMM_LIBRARY xsmm)
 find_path(XSMM_INCLUDE_DIR libxsmm.h)

@@ -36,6 +36,13 @@ Eigen::VectorXd PerMode(const char* key, double scalar, const std::vector<double
   return Eigen::Map<const Eigen::VectorXd>(per_mode.data(), k);
 }
 
+// a scratch mjData of the controller's own
+MjDataPtr NewData(const mjModel* m) {
+  MjDataPtr d(mj_makeData(m));
+  if (!d) throw Error("controller: mujoco could not allocate mjData");
+  return d;
+}
+
 }  // namespace
 
 Eigen::MatrixXd LqrStateWeight(const ControlParameters& parameters, int k) {
@@ -65,8 +72,7 @@ BalanceController::BalanceController(const Robot& robot, const ReducedModel& mod
       last_tau_(model.tau0) {
   // the soles at the nominal pose, carried with the feet every step (on a data of the
   // constructor's own, freed after it: scratch_ is made only if a Step redoes the kinematics)
-  MjDataPtr setup = robot.MakeData();
-  if (!setup) throw Error("controller: mujoco could not allocate mjData");
+  MjDataPtr setup = NewData(m_);
   mju_copy(setup->qpos, model.qpos0.data(), m_->nq);
   mj_kinematics(m_, setup.get());
   surfaces_ = FindContactSurfaces(m_, setup.get(), contact_bodies_);
@@ -124,10 +130,7 @@ void BalanceController::Step(const mjData* measured, bool forwarded, ControlStep
   if (forwarded) {
     EquationOfMotionFromData(m_, measured, contact_bodies_, &dynamics_);
   } else {
-    if (!scratch_) {
-      scratch_.reset(mj_makeData(m_));
-      if (!scratch_) throw Error("controller: mujoco could not allocate mjData");
-    }
+    if (!scratch_) scratch_ = NewData(m_);
     Eigen::Map<const Eigen::VectorXd> qpos(measured->qpos, m_->nq);
     ComputeConstrainedDynamics(m_, scratch_.get(), qpos, qvel, contact_bodies_,
                                DynamicsTerms::kEquationOfMotion, &dynamics_);

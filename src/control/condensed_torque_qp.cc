@@ -88,9 +88,8 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   // (B̃ is made again only when ÛᵀSᵀ or D change)
   if (!BitEqual(input_map_, input_map)) {
     input_map_ = input_map;
-    b_scaled_ = input_map * gear_inverse_.asDiagonal();
-    b_scaled_t_ = b_scaled_.transpose();
-    b_negated_ = -b_scaled_;
+    b_negated_ = -(input_map * gear_inverse_.asDiagonal());
+    b_scaled_t_ = -b_negated_.transpose();
   }
   kt_.resize(n, k + 1);
   kt_product_.Run(m_a, b_scaled_t_, kt_.leftCols(k));
@@ -158,7 +157,7 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   // h_a entry by entry (an indexed view would copy actuated_row_); Expand uses it too
   h_actuated_.resize(nu);
   for (int i = 0; i < nu; ++i) h_actuated_[i] = dyn.h[actuated_row_[i]];
-  u_f_.col(nf).noalias() += b_scaled_ * h_actuated_;
+  u_f_.col(nf).noalias() -= b_negated_ * h_actuated_;
   u_f_.col(nf) -= terms.u_star;
   u_f_.col(nf).noalias() -= input_map * tau0;
   u_f_.col(nf) += gram_k_.col(k).head(k);

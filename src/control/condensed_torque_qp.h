@@ -62,9 +62,9 @@ class CondensedTorqueQp {
   // M_aᵀ, J_p's columns, at the actuated rows, when those are not one run (else blocks of the
   // terms' own: Actuated)
   Eigen::MatrixXd m_actuated_, j_actuated_;
-  Eigen::MatrixXd input_map_;              // the ÛᵀSᵀ b_scaled_ was made from
-  Eigen::MatrixXd b_scaled_;               // B̃ = ÛᵀSᵀ D⁻¹, D the actuated entries of Sᵀ
-  Eigen::MatrixXd b_scaled_t_, b_negated_;  // B̃ᵀ, −B̃
+  Eigen::MatrixXd input_map_;              // the ÛᵀSᵀ B̃ was made from
+  // B̃ = ÛᵀSᵀ D⁻¹ (D the actuated entries of Sᵀ) as the products take it: −B̃ and B̃ᵀ
+  Eigen::MatrixXd b_negated_, b_scaled_t_;
   Eigen::MatrixXd kt_;                     // [Kᵀ θ̈*], K = B̃ M_a
   Eigen::MatrixXd rotated_;                // Q₁ᵀ[Kᵀ θ̈*] = [K₁ᵀ t₁]
   Eigen::MatrixXd rotated_t_;              // K₁
