@@ -42,7 +42,7 @@ BENCHMARK(BM_MjStep)->Unit(benchmark::kMicrosecond);
 // the whole run as hbal run does it (model derivation included), simulated over wall seconds;
 // with rendering, the snapshots, filmstrip and video of scenarios/push_shoulder_k5.yaml
 void BM_ShoulderPushRealtime(benchmark::State& state, bool render) {
-  InstallMujocoErrorHandler();
+  InstallMujocoHooks();
   Scenario scenario = LoadScenario(SourcePath("scenarios/push_shoulder_k5.yaml"));
   scenario.solver_check = 0;  // the run as it controls, without the other backend's cross-check
   // the pictures go to a fresh folder, removed with them when the benchmark ends
@@ -94,7 +94,7 @@ BENCHMARK_CAPTURE(BM_ShoulderPushRealtime, render, true)
 // set-up. replay_deviation: the largest |qpos − the run's| over the steps (0: the same
 // trajectory, so the same contacts and the same work for mujoco's constraint solver)
 void BM_ShoulderPushPhysics(benchmark::State& state) {
-  InstallMujocoErrorHandler();
+  InstallMujocoHooks();
   Scenario scenario = LoadScenario(SourcePath("scenarios/push_shoulder_k5.yaml"));
   scenario.solver_check = 0;
   std::vector<Eigen::VectorXd> ctrl, xfrc, qpos;

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "model/error.h"
+#include "model/mujoco_memory.h"
 #include "model/names.h"
 
 namespace hbal {
@@ -36,9 +37,10 @@ std::string ObjectName(const mjModel* m, mjtObj type, int id, const std::string&
 // warnings reach the caller through mjData.warning; mujoco would print them to stdout
 static void IgnoreMujocoWarning(const char*) {}
 
-void InstallMujocoErrorHandler() {
+void InstallMujocoHooks() {
   mju_user_error = ThrowMujocoError;
   mju_user_warning = IgnoreMujocoWarning;
+  InstallMujocoBlockReuse();
 }
 
 Robot::Robot(MjModelPtr model, std::string path)
@@ -47,7 +49,7 @@ Robot::Robot(MjModelPtr model, std::string path)
 }
 
 Robot Robot::Load(const std::string& mjcf_path) {
-  InstallMujocoErrorHandler();
+  InstallMujocoHooks();
   if (!std::ifstream(mjcf_path).good()) {
     throw Error(mjcf_path + ": cannot open file");
   }
@@ -61,7 +63,7 @@ Robot Robot::Load(const std::string& mjcf_path) {
 
 Robot Robot::FromXml(const std::string& xml, const std::string& name,
                      const std::string& vfs_file) {
-  InstallMujocoErrorHandler();
+  InstallMujocoHooks();
   // mujoco 2.2 reads in-memory files through a virtual file system (2 MB: on the heap)
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());

@@ -67,9 +67,10 @@ class Robot {
   std::string path_;
 };
 
-// installs a mujoco error handler that throws Error instead of exiting the process, and a
-// silent warning handler (mjData.warning counts them)
-void InstallMujocoErrorHandler();
+// installs mujoco's hooks: an error handler that throws Error instead of exiting the process,
+// a silent warning handler (mjData.warning counts them) and the reuse of its large blocks
+// (model/mujoco_memory.h)
+void InstallMujocoHooks();
 
 }  // namespace hbal
 

@@ -108,7 +108,7 @@ std::unique_ptr<QpSolver> MakeSolver(const std::string& name) { return MakeQpSol
 
 RunSetup BuildRunSetup(const Scenario& scenario,
                        const std::function<void(bool floor_added)>& on_robot_loaded) {
-  InstallMujocoErrorHandler();
+  InstallMujocoHooks();
   LoadedRobot loaded = LoadScenarioRobot(scenario);
   RunSetup setup(std::move(loaded.robot));
   setup.floor_added = loaded.floor_added;
