@@ -48,8 +48,9 @@ std::string FloorWrapperXml(const std::string& robot_file_name) {
          "</mujoco>\n";
 }
 
-LoadedRobot LoadRobotWithFloor(const std::string& mjcf_path, FloorMode mode) {
-  Robot robot = Robot::Load(mjcf_path);
+LoadedRobot LoadRobotWithFloor(const std::string& mjcf_path, FloorMode mode,
+                               const LoadOptions& options) {
+  Robot robot = Robot::Load(mjcf_path, options);
   if (mode == FloorMode::kNone || HasFloor(robot.model())) return {std::move(robot), false};
   const std::filesystem::path path = std::filesystem::absolute(mjcf_path).lexically_normal();
   // in the robot's folder, under a name no file there has

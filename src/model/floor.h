@@ -32,8 +32,10 @@ struct LoadedRobot {
 // the robot of an mjcf file, with a floor added when mode is auto and it has none. the wrapper
 // is held in memory under a name in the robot's folder, so that the robot's relative meshdir,
 // texturedir and file paths resolve as they do when the robot is loaded alone, and nothing is
-// written there (the folder may be read-only)
-LoadedRobot LoadRobotWithFloor(const std::string& mjcf_path, FloorMode mode);
+// written there (the folder may be read-only). options: the robot's file without textures; an
+// included robot (a floor added) keeps them
+LoadedRobot LoadRobotWithFloor(const std::string& mjcf_path, FloorMode mode,
+                               const LoadOptions& options = {});
 
 }  // namespace hbal
 

@@ -3,12 +3,14 @@
 #include <array>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <utility>
 
 #include "model/error.h"
+#include "model/mjcf_textures.h"
 #include "model/mujoco_memory.h"
 #include "model/names.h"
 
@@ -48,10 +50,58 @@ Robot::Robot(MjModelPtr model, std::string path)
   if (!data_) throw Error(path_ + ": mujoco could not allocate mjData");
 }
 
-Robot Robot::Load(const std::string& mjcf_path) {
+namespace {
+
+// compiles mjcf text under a file name in mujoco's virtual file system (2 MB: on the heap);
+// nullptr and mujoco's message in *error when it does not compile
+MjModelPtr CompileText(const std::string& xml, const std::string& file_name, std::string* error) {
+  struct VfsDeleter {
+    void operator()(mjVFS* vfs) const {
+      mj_deleteVFS(vfs);
+      delete vfs;
+    }
+  };
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  const char* file = file_name.c_str();
+  if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(xml.size())) != 0) {
+    *error = "mujoco could not hold the model text";
+    return nullptr;
+  }
+  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), file)], xml.data(), xml.size());
+  std::array<char, 1000> message{};
+  mjModel* model = mj_loadXML(file, vfs.get(), message.data(), message.size());
+  if (!model) *error = OneLine(message.data());
+  return MjModelPtr(model);
+}
+
+// the text compiled without its textures, or nullptr where that is the text itself or does
+// not compile (the caller's own compile then reports what is wrong with the text)
+MjModelPtr CompileWithoutTextures(const std::string& xml, const std::string& file_name) {
+  const std::string blank = BlankTextures(xml);
+  if (blank == xml || file_name.size() >= mjMAXVFSNAME) return nullptr;
+  std::string error;
+  try {
+    return CompileText(blank, file_name, &error);
+  } catch (const Error&) {
+    return nullptr;
+  }
+}
+
+}  // namespace
+
+Robot Robot::Load(const std::string& mjcf_path, const LoadOptions& options) {
   InstallMujocoHooks();
-  if (!std::ifstream(mjcf_path).good()) {
-    throw Error(mjcf_path + ": cannot open file");
+  std::ifstream file(mjcf_path, std::ios::binary);
+  if (!file.good()) throw Error(mjcf_path + ": cannot open file");
+  if (!options.textures) {
+    // under its own path: its includes and meshes resolve as they do from the file
+    std::stringstream text;
+    text << file.rdbuf();
+    const std::string path = std::filesystem::absolute(mjcf_path).lexically_normal().string();
+    if (MjModelPtr model = CompileWithoutTextures(text.str(), path)) {
+      return Robot(std::move(model), mjcf_path);
+    }
   }
   std::array<char, 1000> error{};
   mjModel* model = mj_loadXML(mjcf_path.c_str(), nullptr, error.data(), error.size());
@@ -62,21 +112,17 @@ Robot Robot::Load(const std::string& mjcf_path) {
 }
 
 Robot Robot::FromXml(const std::string& xml, const std::string& name,
-                     const std::string& vfs_file) {
+                     const std::string& vfs_file, const LoadOptions& options) {
   InstallMujocoHooks();
-  // mujoco 2.2 reads in-memory files through a virtual file system (2 MB: on the heap)
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* file = vfs_file.c_str();
-  if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(xml.size())) != 0) {
-    throw Error(name + ": mujoco could not hold the model text");
+  if (!options.textures) {
+    if (MjModelPtr model = CompileWithoutTextures(xml, vfs_file)) {
+      return Robot(std::move(model), name);
+    }
   }
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), file)], xml.data(), xml.size());
-  std::array<char, 1000> error{};
-  mjModel* model = mj_loadXML(file, vfs.get(), error.data(), error.size());
-  mj_deleteVFS(vfs.get());
-  if (!model) throw Error(name + ": " + OneLine(error.data()));
-  return Robot(MjModelPtr(model), name);
+  std::string error;
+  MjModelPtr model = CompileText(xml, vfs_file, &error);
+  if (!model) throw Error(name + ": " + error);
+  return Robot(std::move(model), name);
 }
 
 double Robot::TotalMass() const {

@@ -23,15 +23,25 @@ using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 // an object's name in the model, or `fallback` and its id when it has none ("joint12")
 std::string ObjectName(const mjModel* m, mjtObj type, int id, const std::string& fallback);
 
+// what a load compiles
+struct LoadOptions {
+  // false: the model's own text compiled without its textures (model/mjcf_textures.h), for a
+  // robot that is never drawn; where that text does not compile, the file as it is (so errors
+  // name its lines). the physics is the same; a texture file is not read either, so one
+  // missing is reported by the loads that keep textures (the pictures')
+  bool textures = true;
+};
+
 class Robot {
  public:
   // loads an mjcf file; throws Error with mujoco's parser message (file and line)
-  static Robot Load(const std::string& mjcf_path);
+  static Robot Load(const std::string& mjcf_path, const LoadOptions& options = {});
   // compiles mjcf text held in memory; `name` stands for the file in errors and path().
   // vfs_file: the name mujoco gives the text; relative paths in it (an <include>, meshdir)
   // resolve against its folder
   static Robot FromXml(const std::string& xml, const std::string& name,
-                       const std::string& vfs_file = "robot.xml");
+                       const std::string& vfs_file = "robot.xml",
+                       const LoadOptions& options = {});
 
   const mjModel* model() const { return model_.get(); }
   mjModel* mutable_model() { return model_.get(); }

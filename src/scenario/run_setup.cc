@@ -11,12 +11,14 @@
 #include "scenario/poses.h"
 
 namespace hbal {
-LoadedRobot LoadScenarioRobot(const Scenario& scenario) {
+LoadedRobot LoadScenarioRobot(const Scenario& scenario, const LoadOptions& options) {
   try {
     LoadedRobot loaded =
         scenario.robot_xml.empty()
-            ? LoadRobotWithFloor(scenario.robot, scenario.floor)
-            : LoadedRobot{Robot::FromXml(scenario.robot_xml, scenario.robot), false};
+            ? LoadRobotWithFloor(scenario.robot, scenario.floor, options)
+            : LoadedRobot{
+                  Robot::FromXml(scenario.robot_xml, scenario.robot, "robot.xml", options),
+                  false};
     CheckEqualityConstraints(loaded.robot.model(), scenario.robot);
     return loaded;
   } catch (const Error& e) {
@@ -109,7 +111,10 @@ std::unique_ptr<QpSolver> MakeSolver(const std::string& name) { return MakeQpSol
 RunSetup BuildRunSetup(const Scenario& scenario,
                        const std::function<void(bool floor_added)>& on_robot_loaded) {
   InstallMujocoHooks();
-  LoadedRobot loaded = LoadScenarioRobot(scenario);
+  // the run's robot is never drawn: pictures come from a copy of their own
+  LoadOptions options;
+  options.textures = false;
+  LoadedRobot loaded = LoadScenarioRobot(scenario, options);
   RunSetup setup(std::move(loaded.robot));
   setup.floor_added = loaded.floor_added;
   if (on_robot_loaded) on_robot_loaded(setup.floor_added);

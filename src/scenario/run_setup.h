@@ -44,8 +44,9 @@ struct RunSetup {
 RunSetup BuildRunSetup(const Scenario& scenario,
                        const std::function<void(bool floor_added)>& on_robot_loaded = {});
 
-// the scenario's robot: its mjcf file, or the generated text; errors name the scenario
-LoadedRobot LoadScenarioRobot(const Scenario& scenario);
+// the scenario's robot: its mjcf file, or the generated text; errors name the scenario.
+// BuildRunSetup's is loaded without textures (LoadOptions)
+LoadedRobot LoadScenarioRobot(const Scenario& scenario, const LoadOptions& options = {});
 
 // a torque optimisation backend by name (control/qp_backends.h: the registered ones)
 std::unique_ptr<QpSolver> MakeSolver(const std::string& name);
