@@ -1,5 +1,6 @@
 #include "model/tip_bound.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -35,9 +36,9 @@ double ComAhead(const PlanarPivot& p, double theta) {
 
 // true when a force held for duration tips the body over: rk4 from rest through the push, then
 // its energy about the edge against the barrier left
-bool Tips(const PlanarPivot& p, double force, double duration) {
+bool Tips(const PlanarPivot& p, double force, double duration, double max_step) {
   if (Moment(p, 0, force) <= 0) return false;  // the floor holds it flat
-  const int steps = 2000;
+  const int steps = static_cast<int>(std::clamp(std::ceil(duration / max_step), 100.0, 1e6));
   const double h = duration / steps;
   double theta = 0, rate = 0;
   auto accel = [&](double th) { return Moment(p, th, force) / p.inertia; };
@@ -61,7 +62,7 @@ bool Tips(const PlanarPivot& p, double force, double duration) {
 TipBound ComputeTipBound(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
                          const std::vector<int>& contact_bodies, int body,
                          const std::optional<Eigen::Vector3d>& point,
-                         const Eigen::Vector2d& direction, double duration) {
+                         const Eigen::Vector2d& direction, double duration, double max_step) {
   if (body <= 0 || body >= m->nbody) throw Error("tip bound: no body with id " +
                                                  std::to_string(body));
   if (!(direction.norm() > 0) || !direction.allFinite()) {
@@ -128,10 +129,10 @@ TipBound ComputeTipBound(const mjModel* m, mjData* d, const Eigen::VectorXd& qpo
   // bisection on the force: no tip at lo, a tip at hi
   double lo = 0, hi = 2 * (bound.impulse / duration + plane.weight * bound.edge_distance /
                                                          (plane.outward * plane.z_push));
-  for (int i = 0; i < 60 && !Tips(plane, hi, duration); ++i) hi *= 2;
+  for (int i = 0; i < 60 && !Tips(plane, hi, duration, max_step); ++i) hi *= 2;
   for (int i = 0; i < 100 && hi - lo > 1e-9 * hi; ++i) {
     double mid = 0.5 * (lo + hi);
-    (Tips(plane, mid, duration) ? hi : lo) = mid;
+    (Tips(plane, mid, duration, max_step) ? hi : lo) = mid;
   }
   bound.force = lo;
   return bound;

@@ -26,11 +26,14 @@ struct TipBound {
 
 // push at `point` in body's frame (its com when empty), along the horizontal `direction`
 // (world, normalised here), held for `duration` s; throws Error when the com is outside the
-// support polygon. uses d as scratch
+// support polygon. uses d as scratch. the pivot is integrated by rk4 in steps of at most
+// max_step s (100 at least, 10⁶ at most): a human-sized robot pivots on a time scale sqrt(J / (m g ρ)) of
+// ~0.3 s, so at 1 ms the force found moves by less than its bisection's 1e-9 relative tolerance
 TipBound ComputeTipBound(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos,
                          const std::vector<int>& contact_bodies, int body,
                          const std::optional<Eigen::Vector3d>& point,
-                         const Eigen::Vector2d& direction, double duration);
+                         const Eigen::Vector2d& direction, double duration,
+                         double max_step = 1e-3);
 
 }  // namespace hbal
 

@@ -66,9 +66,9 @@ class TipBoundBlockTest : public ::testing::Test {
     return max_tilt;
   }
 
-  TipBound Bound(double duration) {
+  TipBound Bound(double duration, double max_step = 1e-3) {
     return ComputeTipBound(robot_->model(), robot_->data(), rest_, {block_}, block_,
-                           Eigen::Vector3d(0, 0, 0.3), {1, 0}, duration);
+                           Eigen::Vector3d(0, 0, 0.3), {1, 0}, duration, max_step);
   }
 
   std::unique_ptr<Robot> robot_;
@@ -86,6 +86,20 @@ TEST_F(TipBoundBlockTest, GeometryIsTheBlocks) {
   EXPECT_NEAR(bound.inertia, inertia, 1e-2 * inertia);
   double barrier = 60 * 9.81 * (std::hypot(0.11, 0.5) - 0.5);
   EXPECT_NEAR(bound.barrier, barrier, 2e-2 * barrier);
+}
+
+// the default 1 ms rk4 steps against 20 µs ones, for pushes of 0.1, 1 and 3 s: the force the
+// same to the bisection's 1e-9. the 3 s push in 100 steps of 30 ms moves it (5e-10 measured):
+// the comparison can tell a coarser step
+TEST_F(TipBoundBlockTest, OneMillisecondStepsGiveTheForceOfFineOnes) {
+  double error_3s = 0;
+  for (double duration : {0.1, 1.0, 3.0}) {
+    const double fine = Bound(duration, 2e-5).force;
+    EXPECT_NEAR(Bound(duration).force, fine, 1e-9 * fine) << duration << " s";
+    error_3s = std::abs(Bound(duration).force - fine);
+  }
+  const double fine = Bound(3.0, 2e-5).force;
+  EXPECT_GT(std::abs(Bound(3.0, 3e-2).force - fine), error_3s);
 }
 
 TEST_F(TipBoundBlockTest, ForceHeldBrieflyIsTheImpulseBound) {
