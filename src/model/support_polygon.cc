@@ -19,6 +19,7 @@ double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 
 SupportPolygon::SupportPolygon(const std::vector<ContactSurface>& surfaces) {
   std::vector<Eigen::Vector2d> points;
+  points.reserve(CountContactPoints(surfaces));
   for (const ContactSurface& surface : surfaces) {
     for (const Eigen::Vector3d& point : surface.points) {
       points.push_back(point.head<2>());
@@ -27,7 +28,9 @@ SupportPolygon::SupportPolygon(const std::vector<ContactSurface>& surfaces) {
   }
   if (points.empty()) throw Error("support polygon: no contact soles");
   floor_height_ /= points.size();
-  for (int i : ConvexHullIndices(points)) vertices_.push_back(points[i]);
+  const std::vector<int> hull = ConvexHullIndices(points);
+  vertices_.reserve(hull.size());
+  for (int i : hull) vertices_.push_back(points[i]);
   if (vertices_.size() < 3) throw Error("support polygon: the soles have no area");
 }
 

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 
+#include "model/kinematics.h"
 #include "model/robot.h"
 #include "model/support_polygon.h"
 #include "model/tip_bound.h"
@@ -100,11 +101,10 @@ namespace {
 
 CapturePoint CapturePointOn(const mjModel* m, mjData* d,
                             const std::vector<ContactSurface>& surfaces, double omega) {
-  mj_subtreeVel(m, d);
   CapturePoint capture;
   // body 0's subtree is the whole robot
   capture.xi = Eigen::Map<const Eigen::Vector2d>(d->subtree_com) +
-               Eigen::Map<const Eigen::Vector2d>(d->subtree_linvel) / omega;
+               ComVelocity(m, d).head<2>() / omega;
   capture.margin = SupportPolygon(surfaces).SignedMargin(capture.xi);
   return capture;
 }
@@ -117,10 +117,11 @@ CapturePoint MeasureCapturePoint(const mjModel* m, mjData* d,
 }
 
 CapturePoint MeasureCapturePoint(const mjModel* m, mjData* d,
-                                 const std::vector<ContactSurface>& surfaces, double omega) {
-  std::vector<ContactSurface> carried = surfaces;
-  UpdateContactSurfaces(m, d, &carried);
-  return CapturePointOn(m, d, carried, omega);
+                                 const std::vector<ContactSurface>& surfaces, double omega,
+                                 std::vector<ContactSurface>* carried) {
+  *carried = surfaces;
+  UpdateContactSurfaces(m, d, carried);
+  return CapturePointOn(m, d, *carried, omega);
 }
 
 std::vector<PushBound> PushBounds(const Robot& robot, const Eigen::VectorXd& initial,

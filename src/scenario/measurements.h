@@ -58,17 +58,20 @@ std::vector<PushArrow> ApplyPushes(const mjModel* m, mjData* d, const std::vecto
 // the linear inverted pendulum's capture point of the com, ξ = c + ċ/ω on the floor (x, y), and its
 // signed margin to the support polygon of the contact bodies' soles (m, positive inside):
 // outside it, no centre of pressure under the feet stops the com. at d's kinematics and
-// velocities (mj_step1 or mj_forward done); runs mj_subtreeVel. the soles found at d's pose, or
-// given surfaces (a controller's, found at its nominal pose) carried to it: these keep a tilting
-// foot's points, as the controller does
+// velocities (mj_step1 or mj_forward done), ċ by ComVelocity (model/kinematics.h). the soles
+// found at d's pose, or given surfaces (a controller's, found at its nominal pose) carried to it:
+// these keep a tilting foot's points, as the controller does
 struct CapturePoint {
   Eigen::Vector2d xi;
   double margin = 0;
 };
 CapturePoint MeasureCapturePoint(const mjModel* m, mjData* d,
                                  const std::vector<int>& contact_bodies, double omega);
+// carried: where the surfaces are carried (a copy reused step after step, which allocates
+// nothing once it has their sizes)
 CapturePoint MeasureCapturePoint(const mjModel* m, mjData* d,
-                                 const std::vector<ContactSurface>& surfaces, double omega);
+                                 const std::vector<ContactSurface>& surfaces, double omega,
+                                 std::vector<ContactSurface>* carried);
 
 // a push against the ankle-strategy bound of model/tip_bound.h, at the initial pose on the first
 // controller's contacts: the largest force the robot, rigid and pivoting on its support edge,

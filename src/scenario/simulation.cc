@@ -149,7 +149,8 @@ class Loop {
   StepView Measure(long step) {
     q_reduced_ = reduced_->state().head(model_->k);
     reduced_->Step();
-    capture_ = MeasureCapturePoint(m_, d_, controller_->surfaces(), result_.capture_omega);
+    capture_ = MeasureCapturePoint(m_, d_, controller_->surfaces(), result_.capture_omega,
+                                   &capture_surfaces_);
     forces_ = MeasureFootForces(m_, d_, setup_.foot_list);
     return {step,    time_,   dt_,      m_,         d_,       qpos_,   controlled_,
             active_, *model_, control_, q_reduced_, capture_, forces_, arrows_};
@@ -242,6 +243,7 @@ class Loop {
   std::vector<PushArrow> arrows_;
   Eigen::VectorXd q_reduced_;
   CapturePoint capture_;
+  std::vector<ContactSurface> capture_surfaces_;  // the controller's, carried to the step
   FootForces forces_;
 };
 
