@@ -25,15 +25,28 @@
 namespace hbal {
 namespace {
 
-// the record of a step without control: zero torques
-ControlStep PassiveStep(const mjModel* m, const mjData* d, const ReducedModel& model) {
-  ControlStep step;
-  step.y = model.ReducedCoordinates(m, Eigen::Map<const Eigen::VectorXd>(d->qpos, m->nq));
-  step.x_hat = Eigen::VectorXd::Constant(2 * model.k, std::nan(""));
-  step.u_star = Eigen::VectorXd::Constant(model.k, std::nan(""));
-  step.tau = Eigen::VectorXd::Zero(m->nu);
-  step.u_applied = model.ReducedInput(step.tau - model.tau0);
-  return step;
+// scratch of PassiveStep
+struct PassiveScratch {
+  Eigen::VectorXd difference, delta_tau;
+};
+
+// the record of a step without control: zero torques, into step's own storage (a fallen
+// robot's steps allocate nothing once it is sized)
+void PassiveStep(const mjModel* m, const mjData* d, const ReducedModel& model,
+                 PassiveScratch* scratch, ControlStep* step) {
+  model.ReducedCoordinates(m, d->qpos, &scratch->difference, &step->y);
+  step->x_hat.setConstant(2 * model.k, std::nan(""));
+  step->u_star.setConstant(model.k, std::nan(""));
+  step->mpc_fallback = false;
+  step->tau.setZero(m->nu);
+  scratch->delta_tau = step->tau - model.tau0;
+  step->u_applied.noalias() = model.input_map * scratch->delta_tau;  // ReducedInput
+  step->corner_forces.resize(0);
+  step->expected_fz.resize(0);
+  step->expected_cop.resize(0, 2);
+  step->status = QpStatus::kFailed;
+  step->qp_us = 0;
+  step->total_us = 0;
 }
 
 // Σ over the hinges of (θ ⊖ θ₀)², the same-contacts switching measure
@@ -115,7 +128,7 @@ class Loop {
     if (controlled_) {
       controller_->Step(d_, /*forwarded=*/true, &control_);
     } else {
-      control_ = PassiveStep(m_, d_, *model_);
+      PassiveStep(m_, d_, *model_, &passive_, &control_);
     }
     if (checked && !callbacks_.qp_log) controller_->set_qp_log(nullptr);
     mju_copy(d_->ctrl, control_.tau.data(), m_->nu);
@@ -240,6 +253,7 @@ class Loop {
   const ReducedModel* model_ = nullptr;
   bool controlled_ = false;
   ControlStep control_;
+  PassiveScratch passive_;
   std::vector<PushArrow> arrows_;
   Eigen::VectorXd q_reduced_;
   CapturePoint capture_;
