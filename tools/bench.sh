@@ -93,11 +93,13 @@ step1_cpu = micros("BM_MjStep1Then/nothing/iterations:3000", "cpu_time")
 step1_tick_cpu = micros("BM_MjStep1Then/shared_tick/iterations:3000", "cpu_time")
 shared_cpu = (step1_tick_cpu - step1_cpu
               if step1_cpu is not None and step1_tick_cpu is not None else None)
-# the tick as the run loop calls it first (src/scenario/simulation.cc), then on its own
+# the tick as the run loop calls it (src/scenario/simulation.cc): the goal, the tick a run pays
+# (issue 21 asks for the kinematics shared with mj_step where the loop allows); then on its own,
+# redoing mujoco's position and velocity stages, for comparison
 rows.append(("tick as the run loop calls it (mj_step1's kinematics shared) / mj_step",
              ratio(shared, step), "<=", 0.5, "", of(shared, step, shared_cpu)))
-rows.append(("tick on its own (its own kinematics) / mj_step", ratio(tick, step), "<=", 0.5, "",
-             of(tick, step, tick_cpu)))
+rows.append(("tick on its own (its own kinematics) / mj_step", ratio(tick, step), "info", None,
+             "", of(tick, step, tick_cpu)))
 rows.append(("Φ / mj_step", ratio(phi, step), "<=", 0.5, "", of(phi, step, phi_cpu)))
 render = "BM_ShoulderPushRealtime/render/iterations:1/repeats:3/manual_time"
 plain = "BM_ShoulderPushRealtime/no_render/iterations:1/repeats:5/manual_time"
@@ -126,9 +128,10 @@ print("| ratio | value | goal | met |")
 print("| --- | --- | --- | --- |")
 summary = {}
 for name, value, op, goal, unit, detail in rows:
-    if op is None:  # a bound beside the goal above it, not a goal of its own
+    if op is None or op == "info":  # a bound or a comparison beside a goal, not a goal itself
         if value is not None:
-            print(f"| {name} | {value:.3g}{unit}{detail} | (ceiling) | - |")
+            label = "(ceiling)" if op is None else "(for comparison)"
+            print(f"| {name} | {value:.3g}{unit}{detail} | {label} | - |")
         continue
     if value is None:
         print(f"| {name} | - | {op} {goal:g}{unit} | not run |")
