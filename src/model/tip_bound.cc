@@ -71,6 +71,9 @@ TipBound ComputeTipBound(const mjModel* m, mjData* d, const Eigen::VectorXd& qpo
   if (!(duration > 0) || !std::isfinite(duration)) {
     throw Error("tip bound: the push duration must be positive");
   }
+  if (!(max_step > 0) || !std::isfinite(max_step)) {
+    throw Error("tip bound: the integration step must be positive");
+  }
   SupportPolygon polygon(SurfacesAt(m, d, qpos, contact_bodies));
   const Eigen::Vector3d com = CenterOfMass(d);
   Eigen::Vector2d ground = com.head<2>();

@@ -134,6 +134,10 @@ TEST(TipBoundTest, BadInputIsAnError) {
                                {1, 0}, 0), Error);
   EXPECT_THROW(ComputeTipBound(robot.model(), robot.data(), upright, feet, chest, std::nullopt,
                                {1, 0}, std::nan("")), Error);
+  for (double max_step : {0.0, -1e-3, std::nan("")}) {
+    EXPECT_THROW(ComputeTipBound(robot.model(), robot.data(), upright, feet, chest, std::nullopt,
+                                 {1, 0}, 0.1, max_step), Error) << max_step;
+  }
   // standing on the left foot only, the com is beside it
   EXPECT_THROW(ComputeTipBound(robot.model(), robot.data(), upright, robot.BodyIds({"left_foot"}),
                                chest, std::nullopt, {1, 0}, 0.1), Error);
