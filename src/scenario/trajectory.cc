@@ -46,9 +46,6 @@ std::vector<double> TrajectoryRow(const mjData* d, int root_body, int k,
                                   const std::vector<int>& foot_list, const RowInputs& in) {
   const ControlStep& control = *in.control;
   std::vector<double> row;
-  // one allocation a step: its columns, in the order below
-  row.reserve(2 + 6 * k + 3 + 4 + 3 + 2 + 9 * foot_list.size() + 3 + 1 + in.theta->size() +
-              control.tau.size());
   row.push_back(in.time);
   row.push_back(in.controller);
   AppendPadded(&row, control.y, k);
