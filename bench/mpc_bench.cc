@@ -8,7 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "control/active_set_qp_solver.h"
+#include "qp/active_set_qp_solver.h"
 #include "control/linear_mpc.h"
 #include "shoulder_push.h"
 

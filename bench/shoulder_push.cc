@@ -1,7 +1,7 @@
 #include "shoulder_push.h"
 
-#include "control/active_set_qp_solver.h"
-#include "control/ipopt_qp_solver.h"
+#include "qp/active_set_qp_solver.h"
+#include "qp/ipopt_qp_solver.h"
 #include "scenario/simulation.h"
 
 namespace hbal {

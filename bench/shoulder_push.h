@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "control/balance_controller.h"
-#include "control/qp.h"
+#include "qp/qp.h"
 #include "control/torque_optimization.h"
 #include "model/robot.h"
 #include "reduction/reduced_model.h"

@@ -1,12 +1,12 @@
 include(GoogleTest)
 
-# every tests/STAGE/NAME_test.cc is a gtest executable linked with hbal_STAGE, its cases
+# every tests/STAGE/[FOLDER/]NAME_test.cc is a gtest executable linked with hbal_STAGE, its cases
 # registered in ctest one by one
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
-  get_filename_component(folder ${source} DIRECTORY)
-  get_filename_component(stage ${folder} NAME)
+  file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+  string(REGEX REPLACE "/.*" "" stage ${relative})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE hbal_${stage} GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

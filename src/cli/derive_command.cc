@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-#include "cli/names.h"
+#include "cli/options.h"
 #include "cli/pose_options.h"
 #include "model/equality_constraints.h"
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/floor.h"
 #include "model/robot.h"
-#include "model/utf8.h"
+#include "model/util/utf8.h"
 #include "reduction/model_io.h"
 #include "reduction/reduced_model.h"
 #include "scenario/scenario.h"

@@ -4,18 +4,19 @@
 
 #include <CLI/CLI.hpp>
 
+#include "cli/check_command.h"
 #include "cli/cli_errors.h"
 #include "cli/derive_command.h"
 #include "cli/info_command.h"
 #include "cli/limit_command.h"
 #include "cli/modes_command.h"
+#include "cli/options.h"
 #include "cli/robot_command.h"
 #include "cli/run_command.h"
 #include "cli/signals.h"
 #include "cli/study_command.h"
 #include "cli/sweep_command.h"
-#include "cli/tools_dir.h"
-#include "model/error.h"
+#include "model/util/error.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"hbal: simplified dynamics and balance control of humanoid robots (Yamane)"};

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "cli/modes_figure.h"
-#include "model/error.h"
+#include "render/modes_figure.h"
+#include "model/util/error.h"
 #include "reduction/model_io.h"
 #include "reduction/reduced_model.h"
 

@@ -5,10 +5,10 @@
 #include <memory>
 #include <string>
 
-#include "model/error.h"
-#include "model/humanoid_design.h"
-#include "model/output_file.h"
-#include "model/robot_generator.h"
+#include "model/util/error.h"
+#include "model/design/humanoid_design.h"
+#include "model/util/output_file.h"
+#include "model/design/robot_generator.h"
 
 namespace hbal {
 namespace {

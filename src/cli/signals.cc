@@ -5,7 +5,7 @@
 
 #include <csignal>
 
-#include "model/output_file.h"
+#include "model/util/output_file.h"
 #include "render/subprocess.h"
 
 namespace hbal {

@@ -1,14 +1,14 @@
 #include "cli/sweep_command.h"
 
-#include <cctype>
 #include <cstdio>
 #include <memory>
+#include <string>
 #include <vector>
 
-#include "cli/run_command.h"
-#include "cli/scenario_runner.h"
-#include "model/error.h"
-#include "scenario/report.h"
+#include "cli/options.h"
+#include "cli/printing.h"
+#include "model/util/error.h"
+#include "study/sweep.h"
 
 namespace hbal {
 namespace {
@@ -21,54 +21,35 @@ struct SweepRequest {
   std::string out_root = "renders";
 };
 
+void RunSweep(const SweepRequest& request) {
+  if (request.values.empty()) throw Error("sweep: no values to set");
+  for (const std::string& value : request.values) {
+    if (value.rfind("--", 0) == 0) throw Error("sweep: unknown option '" + value + "'");
+  }
+  // every assignment is checked before the first run
+  for (const std::string& value : request.values) FillTemplate(request.assignment, value);
+  std::printf("%-16s %-7s %-5s %8s %8s %9s %9s %8s %9s %8s %7s\n", "value", "result", "fell",
+              "fall_s", "xi_out_s", "q_max", "final_q", "tilt", "com_err", "fidelity", "failed");
+  for (const std::string& value : request.values) {
+    const RunOutcome o = RunWithValue(request.scenario, request.overrides, request.assignment,
+                                      value, request.out_root, "_sweep");
+    const RunResult& r = o.result;
+    // "-": no fall; the capture point never left the support polygon; no reduced motion
+    const std::string fall = TimeOrDash(r.fell ? r.fall_time : -1);
+    const std::string outside = TimeOrDash(r.capture_outside_time);
+    char fidelity[16] = "-";
+    if (r.fidelity_overall >= 0) {
+      std::snprintf(fidelity, sizeof(fidelity), "%.3f", r.fidelity_overall);
+    }
+    std::printf("%-16s %-7s %-5s %8s %8s %9.4g %9.4g %8.4f %9.4g %8s %7d\n", value.c_str(),
+                o.passed ? "passed" : "FAILED", r.fell ? "yes" : "no", fall.c_str(),
+                outside.c_str(), r.q_max, r.final_q, r.foot_tilt_max, r.final_com_error,
+                fidelity, r.failed_solves);
+    std::fflush(stdout);
+  }
+}
+
 }  // namespace
-
-std::string FolderName(const std::string& value) {
-  std::string out;
-  for (char c : value) {
-    const bool keep = std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-';
-    out += keep ? c : '_';
-  }
-  return out.empty() ? "_" : out;
-}
-
-RunOutcome RunWithValue(const std::string& scenario, const std::vector<std::string>& overrides,
-                        const std::string& assignment, const std::string& value,
-                        const std::string& out_root, const std::string& folder,
-                        bool trajectory) {
-  RunRequest run;
-  run.trajectory = trajectory;
-  run.scenario = scenario;
-  run.overrides = overrides;
-  run.overrides.push_back(FillTemplate(assignment, value));
-  run.render = false;
-  run.plots = false;
-  run.progress = false;
-  run.out_root = out_root;
-  // the folder is named after the scenario, which the run reads: resolved there
-  run.out_suffix = folder + "/" + FolderName(value);
-  return RunScenarioFile(run);
-}
-
-std::string TimeOrDash(double seconds) {
-  if (seconds < 0) return "-";
-  char text[32];
-  std::snprintf(text, sizeof(text), "%.3f", seconds);
-  return text;
-}
-
-std::string FillTemplate(const std::string& assignment, const std::string& value) {
-  const size_t equals = assignment.find('=');
-  if (equals == std::string::npos || assignment.find("{}", equals) == std::string::npos) {
-    throw Error("'" + assignment + "' must be KEY=VALUE with {} where the value goes");
-  }
-  std::string filled = assignment;
-  for (size_t at = filled.find("{}", equals); at != std::string::npos;
-       at = filled.find("{}", at + value.size())) {
-    filled.replace(at, 2, value);
-  }
-  return filled;
-}
 
 void AddSweepCommand(CLI::App& app, int* exit_code) {
   auto request = std::make_shared<SweepRequest>();
@@ -92,33 +73,7 @@ void AddSweepCommand(CLI::App& app, int* exit_code) {
   sweep->callback([sweep, request, exit_code, root] {
     RequireNonEmpty("sweep", *root, request->out_root);
     request->values = sweep->remaining();
-    if (request->values.empty()) throw Error("sweep: no values to set");
-    for (const std::string& value : request->values) {
-      if (value.rfind("--", 0) == 0) throw Error("sweep: unknown option '" + value + "'");
-    }
-    // every assignment is checked before the first run
-    for (const std::string& value : request->values) FillTemplate(request->assignment, value);
-    std::printf("%-16s %-7s %-5s %8s %8s %9s %9s %8s %9s %8s %7s\n", "value", "result", "fell",
-                "fall_s", "xi_out_s", "q_max", "final_q", "tilt", "com_err", "fidelity",
-                "failed");
-    for (size_t i = 0; i < request->values.size(); ++i) {
-      const RunOutcome o = RunWithValue(request->scenario, request->overrides,
-                                        request->assignment, request->values[i],
-                                        request->out_root, "_sweep");
-      const RunResult& r = o.result;
-      // "-": no fall; the capture point never left the support polygon; no reduced motion
-      const std::string fall = TimeOrDash(r.fell ? r.fall_time : -1);
-      const std::string outside = TimeOrDash(r.capture_outside_time);
-      char fidelity[16] = "-";
-      if (r.fidelity_overall >= 0) {
-        std::snprintf(fidelity, sizeof(fidelity), "%.3f", r.fidelity_overall);
-      }
-      std::printf("%-16s %-7s %-5s %8s %8s %9.4g %9.4g %8.4f %9.4g %8s %7d\n",
-                  request->values[i].c_str(), o.passed ? "passed" : "FAILED",
-                  r.fell ? "yes" : "no", fall.c_str(), outside.c_str(), r.q_max, r.final_q, r.foot_tilt_max,
-                  r.final_com_error, fidelity, r.failed_solves);
-      std::fflush(stdout);
-    }
+    RunSweep(*request);
     *exit_code = 0;
   });
 }

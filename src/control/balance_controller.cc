@@ -8,7 +8,7 @@
 
 #include "control/stopwatch.h"
 #include "model/constrained_dynamics.h"
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/contact_surface.h"
 #include "model/tangent.h"
 

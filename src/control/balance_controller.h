@@ -15,7 +15,7 @@
 #include "control/linear_mpc.h"
 #include "control/lqr.h"
 #include "control/observer.h"
-#include "control/qp.h"
+#include "qp/qp.h"
 #include "control/torque_optimization.h"
 #include "model/constrained_dynamics.h"
 #include "model/contact_surface.h"

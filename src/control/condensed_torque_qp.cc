@@ -6,7 +6,7 @@
 #include <Eigen/SVD>
 
 #include "control/torque_optimization.h"
-#include "model/bit_equal.h"
+#include "model/util/bit_equal.h"
 
 namespace hbal {
 namespace {

@@ -18,8 +18,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 
-#include "control/qp.h"
-#include "control/small_product.h"
+#include "qp/qp.h"
+#include "qp/small_product.h"
 
 namespace hbal {
 

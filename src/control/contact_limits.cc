@@ -6,7 +6,7 @@
 
 #include <Eigen/Geometry>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/support_polygon.h"
 
 namespace hbal {

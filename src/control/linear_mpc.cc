@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "control/observer.h"
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 

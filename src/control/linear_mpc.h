@@ -20,11 +20,11 @@
 
 #include <Eigen/Core>
 
-#include "control/active_set_qp_solver.h"
+#include "qp/active_set_qp_solver.h"
 #include "control/contact_limits.h"
 #include "control/control_defaults.h"
 #include "control/lqr.h"
-#include "control/qp.h"
+#include "qp/qp.h"
 
 namespace hbal {
 

@@ -11,7 +11,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

@@ -6,7 +6,7 @@
 #include <Eigen/LU>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 

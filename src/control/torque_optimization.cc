@@ -2,7 +2,7 @@
 
 #include <utility>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

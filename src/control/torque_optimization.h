@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "control/condensed_torque_qp.h"
-#include "control/qp.h"
+#include "qp/qp.h"
 #include "model/constrained_dynamics.h"
 
 namespace hbal {

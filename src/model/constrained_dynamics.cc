@@ -8,9 +8,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
-#include "model/bit_equal.h"
+#include "model/util/bit_equal.h"
 #include "model/equality_constraints.h"
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

@@ -6,7 +6,7 @@
 #include <numeric>
 #include <string>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

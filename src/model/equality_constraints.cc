@@ -1,6 +1,6 @@
 #include "model/equality_constraints.h"
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <utility>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/contact_surface.h"
 
 namespace hbal {

@@ -8,7 +8,7 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
-#include "model/bit_equal.h"
+#include "model/util/bit_equal.h"
 #include "model/constrained_dynamics.h"
 #include "model/nnls.h"
 #include "model/contact_surface.h"

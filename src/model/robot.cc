@@ -9,10 +9,10 @@
 #include <sstream>
 #include <utility>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/mjcf_textures.h"
-#include "model/mujoco_memory.h"
-#include "model/names.h"
+#include "model/util/mujoco_memory.h"
+#include "model/util/names.h"
 
 namespace hbal {
 namespace {

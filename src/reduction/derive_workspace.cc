@@ -6,7 +6,7 @@
 #include <system_error>
 #include <thread>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 

@@ -4,7 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 

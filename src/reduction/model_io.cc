@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/error.h"
-#include "model/output_file.h"
+#include "model/util/error.h"
+#include "model/util/output_file.h"
 
 namespace hbal {
 namespace {

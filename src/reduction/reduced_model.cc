@@ -4,7 +4,7 @@
 #include <string>
 
 #include "model/constrained_dynamics.h"
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/holding_torque.h"
 #include "model/tangent.h"
 #include "reduction/linearization.h"

@@ -8,8 +8,8 @@
 #include <Eigen/QR>
 
 #include "model/constrained_dynamics.h"
-#include "model/contact_ik.h"
-#include "model/error.h"
+#include "model/pose/contact_ik.h"
+#include "model/util/error.h"
 #include "model/holding_torque.h"
 #include "model/tangent.h"
 #include "reduction/derive_workspace.h"

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <string>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 

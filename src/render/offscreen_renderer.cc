@@ -9,8 +9,8 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
-#include "model/error.h"
-#include "model/names.h"
+#include "model/util/error.h"
+#include "model/util/names.h"
 #include "render/scene_decor.h"
 
 namespace hbal {

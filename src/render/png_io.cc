@@ -9,8 +9,8 @@
 
 #include <png.h>
 
-#include "model/error.h"
-#include "model/output_file.h"
+#include "model/util/error.h"
+#include "model/util/output_file.h"
 
 namespace hbal {
 namespace {

@@ -7,7 +7,7 @@
 #include <mutex>
 #include <utility>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <utility>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "render/filmstrip.h"
 #include "render/png_io.h"
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 extern char** environ;
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "model/error.h"
-#include "model/output_file.h"
+#include "model/util/error.h"
+#include "model/util/output_file.h"
 
 namespace hbal {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 

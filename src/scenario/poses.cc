@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "model/pose_ik.h"
-#include "model/stand_pose.h"
+#include "model/pose/pose_ik.h"
+#include "model/pose/stand_pose.h"
 
 namespace hbal {
 

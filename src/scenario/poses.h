@@ -10,7 +10,7 @@
 #include <Eigen/Core>
 
 #include "model/robot.h"
-#include "model/robot_roles.h"
+#include "model/pose/robot_roles.h"
 #include "scenario/scenario.h"
 
 namespace hbal {

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "scenario/expectation.h"
 #include "scenario/run_recorders.h"
 

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "model/output_file.h"  // WriteFileAtomically, for the callers of this header
+#include "model/util/output_file.h"  // WriteFileAtomically, for the callers of this header
 #include "scenario/scenario.h"
 #include "scenario/simulation.h"
 

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 
-#include "control/qp_backends.h"
+#include "qp/qp_backends.h"
 #include "model/equality_constraints.h"
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/floor.h"
 #include "model/floor_contact.h"
 #include "model/kinematics.h"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "control/balance_controller.h"
-#include "control/qp.h"
+#include "qp/qp.h"
 #include "model/floor.h"
 #include "model/robot.h"
 #include "reduction/reduced_model.h"

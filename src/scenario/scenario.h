@@ -14,9 +14,9 @@
 
 #include "control/control_defaults.h"
 #include "model/floor.h"
-#include "model/humanoid_design.h"
-#include "model/pose_ik.h"
-#include "model/robot_roles.h"
+#include "model/design/humanoid_design.h"
+#include "model/pose/pose_ik.h"
+#include "model/pose/robot_roles.h"
 #include "reduction/sampled_terms.h"
 
 namespace hbal {

@@ -4,8 +4,8 @@
 #include <cctype>
 #include <vector>
 
-#include "model/error.h"
-#include "model/utf8.h"
+#include "model/util/error.h"
+#include "model/util/utf8.h"
 
 namespace hbal {
 namespace {

@@ -10,7 +10,7 @@
 #include "control/balance_controller.h"
 #include "control/reduced_simulation.h"
 #include "control/stopwatch.h"
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/robot.h"
 #include "model/support_polygon.h"
 #include "model/tangent.h"

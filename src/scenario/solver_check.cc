@@ -5,7 +5,7 @@
 #include <cmath>
 #include <utility>
 
-#include "control/qp_backends.h"
+#include "qp/qp_backends.h"
 #include "control/stopwatch.h"
 
 namespace hbal {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "control/qp.h"
+#include "qp/qp.h"
 #include "control/torque_optimization.h"
 
 namespace hbal {

@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 
 #include "allocation_count.h"
-#include "control/active_set_qp_solver.h"
-#include "model/error.h"
+#include "qp/active_set_qp_solver.h"
+#include "model/util/error.h"
 #include "model/robot.h"
 #include "model/tangent.h"
 #include "reduction/reduced_model.h"

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "control/active_set_qp_solver.h"
+#include "qp/active_set_qp_solver.h"
 #include "control/balance_controller.h"
 #include "control/torque_optimization.h"
 #include "model/constrained_dynamics.h"

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "control/qp_backends.h"
+#include "qp/qp_backends.h"
 #include "control/torque_optimization.h"
 #include "model/constrained_dynamics.h"
 #include "model/contact_surface.h"

@@ -7,10 +7,10 @@
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "control/active_set_qp_solver.h"
+#include "qp/active_set_qp_solver.h"
 #include "control/balance_controller.h"
 #include "control/contact_limits.h"
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/robot.h"
 #include "reduction/reduced_model.h"
 #include "test_paths.h"

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "control/ipopt_qp_solver.h"
+#include "qp/ipopt_qp_solver.h"
 #include "model/constrained_dynamics.h"
 #include "model/robot.h"
 #include "model/contact_surface.h"

@@ -15,7 +15,7 @@
 
 #include <unistd.h>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "reduction/model_io.h"
 #include "scenario/scenario.h"
 

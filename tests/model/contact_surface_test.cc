@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "model/constrained_dynamics.h"
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/robot.h"
 #include "model/tangent.h"
 #include "test_paths.h"

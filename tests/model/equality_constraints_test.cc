@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "model/constrained_dynamics.h"
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/robot.h"
 
 namespace hbal {

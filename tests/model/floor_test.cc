@@ -13,7 +13,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "test_paths.h"
 
 namespace hbal {

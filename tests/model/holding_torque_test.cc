@@ -8,7 +8,7 @@
 
 #include "model/constrained_dynamics.h"
 #include "model/contact_surface.h"
-#include "model/pose_ik.h"
+#include "model/pose/pose_ik.h"
 #include "model/robot.h"
 #include "test_paths.h"
 

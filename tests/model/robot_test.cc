@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "temp_dir.h"
 #include "test_paths.h"
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/robot.h"
 #include "temp_dir.h"
 #include "test_paths.h"

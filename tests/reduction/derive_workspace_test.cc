@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "model/constrained_dynamics.h"
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/holding_torque.h"
 #include "reduction/linearization.h"
 #include "reduction/reduced_model.h"

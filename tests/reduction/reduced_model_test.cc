@@ -12,8 +12,8 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <gtest/gtest.h>
 
-#include "model/error.h"
-#include "model/pose_ik.h"
+#include "model/util/error.h"
+#include "model/pose/pose_ik.h"
 #include "model/robot.h"
 #include "model/contact_surface.h"
 #include "model/tangent.h"

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

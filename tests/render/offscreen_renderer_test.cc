@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "render/scene_decor.h"
 #include "render_test_util.h"
 

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "render_test_util.h"
 
 namespace hbal {

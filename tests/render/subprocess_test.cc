@@ -14,7 +14,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "temp_dir.h"
 
 namespace hbal {

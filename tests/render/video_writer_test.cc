@@ -10,8 +10,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include "model/error.h"
-#include "model/output_file.h"
+#include "model/util/error.h"
+#include "model/util/output_file.h"
 #include "render/subprocess.h"
 
 namespace hbal {

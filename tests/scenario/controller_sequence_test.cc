@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/error.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

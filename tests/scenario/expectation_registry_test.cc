@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "scenario/expectation.h"
 #include "scenario/report.h"
 #include "scenario/simulation.h"

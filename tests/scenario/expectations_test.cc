@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "scenario/expectation.h"
 #include "scenario/report.h"
 #include "scenario/scenario.h"

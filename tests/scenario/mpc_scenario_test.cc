@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "scenario/scenario.h"
 #include "scenario/simulation.h"
 #include "temp_dir.h"

@@ -8,8 +8,8 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "model/contact_ik.h"
-#include "model/pose_ik.h"
+#include "model/pose/contact_ik.h"
+#include "model/pose/pose_ik.h"
 #include "model/robot.h"
 #include "test_paths.h"
 

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "control/active_set_qp_solver.h"
+#include "qp/active_set_qp_solver.h"
 #include "scenario/scenario.h"
 #include "scenario/simulation.h"
 #include "temp_dir.h"

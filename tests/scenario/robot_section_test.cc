@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/floor.h"
 #include "scenario/run_setup.h"
 #include "scenario/scenario.h"

@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 
-#include "control/qp_backends.h"
+#include "qp/qp_backends.h"
 
-#include "model/error.h"
-#include "model/pose_ik.h"
+#include "model/util/error.h"
+#include "model/pose/pose_ik.h"
 #include "scenario/scenario.h"
 #include "temp_dir.h"
 #include "test_paths.h"

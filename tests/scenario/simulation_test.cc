@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "model/robot.h"
 #include "model/support_polygon.h"
 #include "model/tip_bound.h"

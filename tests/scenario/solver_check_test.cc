@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "control/active_set_qp_solver.h"
+#include "qp/active_set_qp_solver.h"
 #include "scenario/run_setup.h"
 #include "scenario/scenario.h"
 #include "scenario/simulation.h"

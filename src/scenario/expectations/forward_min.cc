@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/error.h"
+#include "model/util/error.h"
 #include "scenario/expectation.h"
 
 namespace hbal {

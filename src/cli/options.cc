@@ -1,0 +1,39 @@
+#include "cli/options.h"
+
+#include <sstream>
+
+#include "model/util/error.h"
+#include "render/tools_dir.h"
+
+namespace hbal {
+
+std::vector<std::string> SplitNames(const std::string& list) {
+  std::vector<std::string> names;
+  std::stringstream stream(list);
+  std::string name;
+  while (std::getline(stream, name, ',')) {
+    if (!name.empty()) names.push_back(name);
+  }
+  return names;
+}
+
+void RequireNonEmpty(const std::string& command, const CLI::Option& option,
+                     const std::string& value) {
+  if (option.count() > 0 && value.empty()) {
+    throw Error(command + ": " + option.get_name() +
+                " is empty: name an output folder");
+  }
+}
+
+void AddToolsDirOption(CLI::App& app) {
+  for (CLI::App* command : app.get_subcommands({})) {
+    const std::string& name = command->get_name();
+    if (name != "run" && name != "check" && name != "modes") continue;
+    command->add_option_function<std::string>(
+        "--tools-dir", [](const std::string& dir) { SetToolsDir(dir); },
+        "folder of the plot scripts (default: HBAL_TOOLS_DIR, else tools/ beside the binary, "
+        "../share/humanoid-balance/tools, ../tools)");
+  }
+}
+
+}  // namespace hbal
