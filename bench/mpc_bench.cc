@@ -8,8 +8,8 @@
 
 #include <benchmark/benchmark.h>
 
-#include "qp/active_set_qp_solver.h"
 #include "control/linear_mpc.h"
+#include "qp/active_set_qp_solver.h"
 #include "shoulder_push.h"
 
 namespace hbal {

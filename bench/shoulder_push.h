@@ -10,9 +10,9 @@
 #include <Eigen/Core>
 
 #include "control/balance_controller.h"
-#include "qp/qp.h"
 #include "control/torque_optimization.h"
 #include "model/robot.h"
+#include "qp/qp.h"
 #include "reduction/reduced_model.h"
 #include "scenario/scenario.h"
 

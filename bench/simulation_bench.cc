@@ -11,12 +11,12 @@
 #include <Eigen/Core>
 #include <benchmark/benchmark.h>
 
+#include "../tests/temp_dir.h"
 #include "model/robot.h"
 #include "render/scenario_recorder.h"
 #include "scenario/run_setup.h"
 #include "scenario/simulation.h"
 #include "shoulder_push.h"
-#include "../tests/temp_dir.h"
 
 namespace hbal {
 namespace {

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "render/modes_figure.h"
 #include "model/util/error.h"
 #include "reduction/model_io.h"
 #include "reduction/reduced_model.h"
+#include "render/modes_figure.h"
 
 namespace hbal {
 namespace {

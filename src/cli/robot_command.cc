@@ -5,10 +5,10 @@
 #include <memory>
 #include <string>
 
-#include "model/util/error.h"
 #include "model/design/humanoid_design.h"
-#include "model/util/output_file.h"
 #include "model/design/robot_generator.h"
+#include "model/util/error.h"
+#include "model/util/output_file.h"
 
 namespace hbal {
 namespace {

@@ -8,9 +8,9 @@
 
 #include "control/stopwatch.h"
 #include "model/constrained_dynamics.h"
-#include "model/util/error.h"
 #include "model/contact_surface.h"
 #include "model/tangent.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

@@ -15,11 +15,11 @@
 #include "control/linear_mpc.h"
 #include "control/lqr.h"
 #include "control/observer.h"
-#include "qp/qp.h"
 #include "control/torque_optimization.h"
 #include "model/constrained_dynamics.h"
 #include "model/contact_surface.h"
 #include "model/robot.h"
+#include "qp/qp.h"
 #include "reduction/reduced_model.h"
 
 namespace hbal {

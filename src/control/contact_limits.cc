@@ -6,8 +6,8 @@
 
 #include <Eigen/Geometry>
 
-#include "model/util/error.h"
 #include "model/support_polygon.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

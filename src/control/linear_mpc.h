@@ -20,10 +20,10 @@
 
 #include <Eigen/Core>
 
-#include "qp/active_set_qp_solver.h"
 #include "control/contact_limits.h"
 #include "control/control_defaults.h"
 #include "control/lqr.h"
+#include "qp/active_set_qp_solver.h"
 #include "qp/qp.h"
 
 namespace hbal {

@@ -10,8 +10,8 @@
 #include <Eigen/Core>
 
 #include "control/condensed_torque_qp.h"
-#include "qp/qp.h"
 #include "model/constrained_dynamics.h"
+#include "qp/qp.h"
 
 namespace hbal {
 

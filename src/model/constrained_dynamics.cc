@@ -8,8 +8,8 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
-#include "model/util/bit_equal.h"
 #include "model/equality_constraints.h"
+#include "model/util/bit_equal.h"
 #include "model/util/error.h"
 
 namespace hbal {

@@ -6,8 +6,8 @@
 #include <limits>
 #include <string>
 
-#include "model/util/error.h"
 #include "model/contact_surface.h"
+#include "model/util/error.h"
 
 namespace hbal {
 

@@ -8,10 +8,10 @@
 #include <Eigen/QR>
 #include <Eigen/SVD>
 
-#include "model/util/bit_equal.h"
 #include "model/constrained_dynamics.h"
-#include "model/nnls.h"
 #include "model/contact_surface.h"
+#include "model/nnls.h"
+#include "model/util/bit_equal.h"
 
 namespace hbal {
 namespace {

@@ -9,8 +9,8 @@
 #include <sstream>
 #include <utility>
 
-#include "model/util/error.h"
 #include "model/mjcf_textures.h"
+#include "model/util/error.h"
 #include "model/util/mujoco_memory.h"
 #include "model/util/names.h"
 

@@ -5,8 +5,8 @@
 #include <limits>
 #include <string>
 
-#include "model/util/error.h"
 #include "model/pose/pose_ik.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

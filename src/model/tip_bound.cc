@@ -5,9 +5,9 @@
 #include <limits>
 #include <string>
 
-#include "model/util/error.h"
 #include "model/pose/pose_ik.h"
 #include "model/support_polygon.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

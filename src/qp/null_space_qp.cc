@@ -6,9 +6,9 @@
 
 #include <Eigen/Core>
 
+#include "model/util/bit_equal.h"
 #include "qp/qp.h"
 #include "qp/qp_linear_algebra.h"
-#include "model/util/bit_equal.h"
 
 namespace hbal {
 namespace internal {

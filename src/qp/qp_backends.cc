@@ -4,9 +4,9 @@
 #include <functional>
 #include <utility>
 
+#include "model/util/error.h"
 #include "qp/active_set_qp_solver.h"
 #include "qp/ipopt_qp_solver.h"
-#include "model/util/error.h"
 
 namespace hbal {
 namespace {

@@ -4,9 +4,9 @@
 #include <string>
 
 #include "model/constrained_dynamics.h"
-#include "model/util/error.h"
 #include "model/holding_torque.h"
 #include "model/tangent.h"
+#include "model/util/error.h"
 #include "reduction/linearization.h"
 
 namespace hbal {

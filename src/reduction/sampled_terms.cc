@@ -8,10 +8,10 @@
 #include <Eigen/QR>
 
 #include "model/constrained_dynamics.h"
-#include "model/pose/contact_ik.h"
-#include "model/util/error.h"
 #include "model/holding_torque.h"
+#include "model/pose/contact_ik.h"
 #include "model/tangent.h"
+#include "model/util/error.h"
 #include "reduction/derive_workspace.h"
 
 namespace hbal {

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "render/tools_dir.h"
 #include "model/util/error.h"
 #include "model/util/output_file.h"
 #include "render/subprocess.h"
+#include "render/tools_dir.h"
 
 namespace hbal {
 namespace {

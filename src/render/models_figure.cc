@@ -4,10 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "render/figure_geometry.h"
-#include "model/util/error.h"
-#include "model/pose/pose_ik.h"
 #include "model/contact_surface.h"
+#include "model/pose/pose_ik.h"
+#include "model/util/error.h"
+#include "render/figure_geometry.h"
 
 namespace hbal {
 

@@ -6,9 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "render/figure_geometry.h"
-#include "model/util/error.h"
 #include "model/robot.h"
+#include "model/util/error.h"
+#include "render/figure_geometry.h"
 
 namespace hbal {
 namespace {

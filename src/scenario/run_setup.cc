@@ -2,12 +2,12 @@
 
 #include <algorithm>
 
-#include "qp/qp_backends.h"
 #include "model/equality_constraints.h"
-#include "model/util/error.h"
 #include "model/floor.h"
 #include "model/floor_contact.h"
 #include "model/kinematics.h"
+#include "model/util/error.h"
+#include "qp/qp_backends.h"
 #include "scenario/poses.h"
 
 namespace hbal {

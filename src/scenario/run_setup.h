@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "control/balance_controller.h"
-#include "qp/qp.h"
 #include "model/floor.h"
 #include "model/robot.h"
+#include "qp/qp.h"
 #include "reduction/reduced_model.h"
 #include "scenario/controller_sequence.h"
 #include "scenario/scenario.h"

@@ -13,8 +13,8 @@
 #include <Eigen/Core>
 
 #include "control/control_defaults.h"
-#include "model/floor.h"
 #include "model/design/humanoid_design.h"
+#include "model/floor.h"
 #include "model/pose/pose_ik.h"
 #include "model/pose/robot_roles.h"
 #include "reduction/sampled_terms.h"

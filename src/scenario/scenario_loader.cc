@@ -8,11 +8,11 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "qp/qp_backends.h"
-#include "model/util/error.h"
 #include "model/design/humanoid_design.h"
 #include "model/design/robot_generator.h"
+#include "model/util/error.h"
 #include "model/util/utf8.h"
+#include "qp/qp_backends.h"
 #include "scenario/expectation.h"
 #include "scenario/map_reader.h"
 #include "scenario/scenario.h"

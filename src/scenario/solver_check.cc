@@ -5,8 +5,8 @@
 #include <cmath>
 #include <utility>
 
-#include "qp/qp_backends.h"
 #include "control/stopwatch.h"
+#include "qp/qp_backends.h"
 
 namespace hbal {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "qp/qp.h"
 #include "control/torque_optimization.h"
+#include "qp/qp.h"
 
 namespace hbal {
 

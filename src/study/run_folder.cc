@@ -8,16 +8,16 @@
 #include <string>
 #include <vector>
 
-#include "render/models_figure.h"
-#include "study/output_folder.h"
-#include "render/tools_dir.h"
+#include "model/robot.h"
 #include "model/util/error.h"
 #include "model/util/output_file.h"
-#include "model/robot.h"
+#include "render/models_figure.h"
 #include "render/scenario_recorder.h"
-#include "scenario/run_setup.h"
 #include "render/subprocess.h"
+#include "render/tools_dir.h"
+#include "scenario/run_setup.h"
 #include "scenario/scenario.h"
+#include "study/output_folder.h"
 
 namespace hbal {
 namespace {

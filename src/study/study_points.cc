@@ -4,10 +4,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "study/limit.h"
-#include "study/run_folder.h"
 #include "model/util/error.h"
 #include "model/util/output_file.h"
+#include "study/limit.h"
+#include "study/run_folder.h"
 
 namespace hbal {
 namespace {

@@ -4,11 +4,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "study/study_points.h"
-#include "render/tools_dir.h"
 #include "model/util/error.h"
 #include "model/util/output_file.h"
 #include "render/subprocess.h"
+#include "render/tools_dir.h"
+#include "study/study_points.h"
 
 namespace hbal {
 namespace {

@@ -10,10 +10,10 @@
 #include <gtest/gtest.h>
 
 #include "allocation_count.h"
-#include "qp/active_set_qp_solver.h"
-#include "model/util/error.h"
 #include "model/robot.h"
 #include "model/tangent.h"
+#include "model/util/error.h"
+#include "qp/active_set_qp_solver.h"
 #include "reduction/reduced_model.h"
 #include "test_paths.h"
 

@@ -8,12 +8,12 @@
 
 #include <gtest/gtest.h>
 
-#include "qp/active_set_qp_solver.h"
 #include "control/balance_controller.h"
 #include "control/torque_optimization.h"
 #include "model/constrained_dynamics.h"
 #include "model/contact_surface.h"
 #include "model/robot.h"
+#include "qp/active_set_qp_solver.h"
 #include "reduction/reduced_model.h"
 #include "test_paths.h"
 

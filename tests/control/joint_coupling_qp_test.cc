@@ -8,12 +8,12 @@
 
 #include <gtest/gtest.h>
 
-#include "qp/qp_backends.h"
 #include "control/torque_optimization.h"
 #include "model/constrained_dynamics.h"
 #include "model/contact_surface.h"
 #include "model/holding_torque.h"
 #include "model/robot.h"
+#include "qp/qp_backends.h"
 #include "reduction/reduced_model.h"
 #include "test_paths.h"
 

@@ -7,11 +7,11 @@
 #include <gtest/gtest.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "qp/active_set_qp_solver.h"
 #include "control/balance_controller.h"
 #include "control/contact_limits.h"
-#include "model/util/error.h"
 #include "model/robot.h"
+#include "model/util/error.h"
+#include "qp/active_set_qp_solver.h"
 #include "reduction/reduced_model.h"
 #include "test_paths.h"
 

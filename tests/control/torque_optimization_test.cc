@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "qp/ipopt_qp_solver.h"
 #include "model/constrained_dynamics.h"
-#include "model/robot.h"
 #include "model/contact_surface.h"
+#include "model/robot.h"
+#include "qp/ipopt_qp_solver.h"
 #include "reduction/reduced_model.h"
 #include "test_paths.h"
 

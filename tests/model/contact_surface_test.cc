@@ -12,9 +12,9 @@
 #include <gtest/gtest.h>
 
 #include "model/constrained_dynamics.h"
-#include "model/util/error.h"
 #include "model/robot.h"
 #include "model/tangent.h"
+#include "model/util/error.h"
 #include "test_paths.h"
 
 namespace hbal {

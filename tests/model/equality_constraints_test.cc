@@ -6,8 +6,8 @@
 #include <gtest/gtest.h>
 
 #include "model/constrained_dynamics.h"
-#include "model/util/error.h"
 #include "model/robot.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "model/util/error.h"
 #include "model/robot.h"
+#include "model/util/error.h"
 #include "temp_dir.h"
 #include "test_paths.h"
 

@@ -11,9 +11,9 @@
 #include <Eigen/QR>
 #include <gtest/gtest.h>
 
+#include "model/util/error.h"
 #include "qp/ipopt_qp_solver.h"
 #include "qp/qp.h"
-#include "model/util/error.h"
 #include "qp_test_util.h"
 
 namespace hbal {

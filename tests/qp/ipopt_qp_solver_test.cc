@@ -12,8 +12,8 @@
 #include <Eigen/QR>
 #include <gtest/gtest.h>
 
-#include "qp/qp.h"
 #include "model/util/error.h"
+#include "qp/qp.h"
 #include "qp_test_util.h"
 
 namespace hbal {

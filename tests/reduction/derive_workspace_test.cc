@@ -11,8 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "model/constrained_dynamics.h"
-#include "model/util/error.h"
 #include "model/holding_torque.h"
+#include "model/util/error.h"
 #include "reduction/linearization.h"
 #include "reduction/reduced_model.h"
 #include "test_paths.h"

@@ -2,11 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include "model/constrained_dynamics.h"
 #include "model/holding_torque.h"
 #include "model/robot.h"
 #include "reduction/mode_selection.h"
 #include "reduction/sampled_terms.h"
-#include "model/constrained_dynamics.h"
 #include "test_paths.h"
 
 namespace hbal {

@@ -12,11 +12,11 @@
 #include <unsupported/Eigen/MatrixFunctions>
 #include <gtest/gtest.h>
 
-#include "model/util/error.h"
+#include "model/contact_surface.h"
 #include "model/pose/pose_ik.h"
 #include "model/robot.h"
-#include "model/contact_surface.h"
 #include "model/tangent.h"
+#include "model/util/error.h"
 #include "reduction/model_io.h"
 #include "temp_dir.h"
 #include "test_paths.h"

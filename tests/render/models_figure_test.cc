@@ -15,9 +15,9 @@
 
 #include <gtest/gtest.h>
 
-#include "model/util/error.h"
 #include "model/pose/pose_ik.h"
 #include "model/robot.h"
+#include "model/util/error.h"
 #include "reduction/reduced_model.h"
 #include "temp_dir.h"
 #include "test_paths.h"

@@ -7,8 +7,8 @@
 
 #include <gtest/gtest.h>
 
-#include "model/util/error.h"
 #include "model/floor.h"
+#include "model/util/error.h"
 #include "scenario/run_setup.h"
 #include "scenario/scenario.h"
 #include "temp_dir.h"

@@ -10,8 +10,8 @@
 
 #include "qp/qp_backends.h"
 
-#include "model/util/error.h"
 #include "model/pose/pose_ik.h"
+#include "model/util/error.h"
 #include "scenario/scenario.h"
 #include "temp_dir.h"
 #include "test_paths.h"

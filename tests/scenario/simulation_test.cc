@@ -10,10 +10,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "model/util/error.h"
 #include "model/robot.h"
 #include "model/support_polygon.h"
 #include "model/tip_bound.h"
+#include "model/util/error.h"
 #include "scenario/report.h"
 #include "scenario/scenario.h"
 #include "temp_dir.h"

@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "model/util/error.h"
 #include "model/robot.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

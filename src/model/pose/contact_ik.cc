@@ -5,9 +5,9 @@
 #include <Eigen/Cholesky>
 
 #include "model/constrained_dynamics.h"
-#include "model/util/error.h"
 #include "model/kinematics.h"
 #include "model/tangent.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

@@ -7,10 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/util/error.h"
 #include "model/floor_contact.h"
 #include "model/pose/pose_ik.h"
 #include "model/pose/stand_pose.h"
+#include "model/util/error.h"
 
 namespace hbal {
 

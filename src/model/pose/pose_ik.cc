@@ -7,11 +7,11 @@
 #include <Eigen/QR>
 
 #include "model/constrained_dynamics.h"
-#include "model/pose/contact_ik.h"
-#include "model/util/error.h"
 #include "model/kinematics.h"
-#include "model/util/names.h"
+#include "model/pose/contact_ik.h"
 #include "model/tangent.h"
+#include "model/util/error.h"
+#include "model/util/names.h"
 
 namespace hbal {
 namespace {

@@ -6,12 +6,12 @@
 #include <limits>
 
 #include "model/contact_surface.h"
-#include "model/util/error.h"
 #include "model/floor.h"
 #include "model/floor_contact.h"
 #include "model/holding_torque.h"
 #include "model/pose/pose_ik.h"
 #include "model/support_polygon.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

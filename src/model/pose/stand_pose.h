@@ -9,8 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "model/robot.h"
 #include "model/pose/robot_roles.h"
+#include "model/robot.h"
 
 namespace hbal {
 

@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "model/util/error.h"
 #include "model/robot.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {

@@ -8,9 +8,9 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
-#include "model/util/error.h"
 #include "model/robot.h"
 #include "model/tangent.h"
+#include "model/util/error.h"
 #include "test_paths.h"
 
 namespace hbal {

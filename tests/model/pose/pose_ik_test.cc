@@ -8,11 +8,11 @@
 
 #include <gtest/gtest.h>
 
-#include "model/pose/contact_ik.h"
 #include "model/contact_surface.h"
-#include "model/util/error.h"
+#include "model/pose/contact_ik.h"
 #include "model/robot.h"
 #include "model/tangent.h"
+#include "model/util/error.h"
 #include "test_paths.h"
 
 namespace hbal {

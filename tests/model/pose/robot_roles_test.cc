@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "model/util/error.h"
 #include "model/pose/pose_ik.h"
 #include "model/robot.h"
+#include "model/util/error.h"
 #include "test_paths.h"
 
 namespace hbal {

@@ -8,11 +8,11 @@
 #include <gtest/gtest.h>
 
 #include "model/contact_surface.h"
-#include "model/util/error.h"
 #include "model/floor_contact.h"
 #include "model/holding_torque.h"
-#include "model/robot.h"
 #include "model/pose/robot_roles.h"
+#include "model/robot.h"
+#include "model/util/error.h"
 #include "test_paths.h"
 
 namespace hbal {
