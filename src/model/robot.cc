@@ -4,13 +4,12 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 #include <utility>
 
 #include "model/mjcf_textures.h"
 #include "model/util/error.h"
+#include "model/util/input_file.h"
 #include "model/util/mujoco_memory.h"
 #include "model/util/names.h"
 
@@ -92,14 +91,12 @@ MjModelPtr CompileWithoutTextures(const std::string& xml, const std::string& fil
 
 Robot Robot::Load(const std::string& mjcf_path, const LoadOptions& options) {
   InstallMujocoHooks();
-  std::ifstream file(mjcf_path, std::ios::binary);
-  if (!file.good()) throw Error(mjcf_path + ": cannot open file");
+  // a regular file (a FIFO would block mujoco's read); mujoco opens it again by its path
+  const std::string text = ReadInputFile(mjcf_path);
   if (!options.textures) {
     // under its own path: its includes and meshes resolve as they do from the file
-    std::stringstream text;
-    text << file.rdbuf();
     const std::string path = std::filesystem::absolute(mjcf_path).lexically_normal().string();
-    if (MjModelPtr model = CompileWithoutTextures(text.str(), path)) {
+    if (MjModelPtr model = CompileWithoutTextures(text, path)) {
       return Robot(std::move(model), mjcf_path);
     }
   }

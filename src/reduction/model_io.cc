@@ -2,13 +2,12 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 
 #include <nlohmann/json.hpp>
 
 #include "model/util/error.h"
+#include "model/util/input_file.h"
 #include "model/util/output_file.h"
 
 namespace hbal {
@@ -148,11 +147,7 @@ void SaveReducedModel(const ReducedModel& model, const std::string& path) {
 }
 
 ReducedModel LoadReducedModel(const std::string& path) {
-  // a folder opens, and its first read throws std::ios_base::failure
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw Error(path + ": is a folder, not a file");
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open file");
+  const std::string text = ReadInputFile(path);  // a regular file: never a wait on a FIFO
   json root;
   std::string last_key;  // the key being read when the parse fails
   auto track = [&last_key](int, json::parse_event_t event, json& parsed) {
@@ -162,7 +157,7 @@ ReducedModel LoadReducedModel(const std::string& path) {
     return true;
   };
   try {
-    root = json::parse(in, track);
+    root = json::parse(text, track);
   } catch (const json::out_of_range& e) {
     // a number past the range of a double: 1e999
     throw Error(path + ": '" + last_key + "' holds a number out of range (" + e.what() + ")");

@@ -11,6 +11,7 @@
 #include "model/design/humanoid_design.h"
 #include "model/design/robot_generator.h"
 #include "model/util/error.h"
+#include "model/util/input_file.h"
 #include "model/util/utf8.h"
 #include "qp/qp_backends.h"
 #include "scenario/expectation.h"
@@ -446,13 +447,10 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
   if (!IsValidUtf8(path)) {
     throw Error(path + ": the path is not valid UTF-8 (summary.json holds it)");
   }
-  std::error_code error;  // a path over PATH_MAX, say
-  if (!std::filesystem::is_regular_file(path, error)) {
-    throw Error(path + ": cannot open file" + (error ? ": " + error.message() : ""));
-  }
+  const std::string text = ReadInputFile(path);  // a regular file: never a wait on a FIFO
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     // yaml-cpp's depth guard says "bad file", with the place it gave up
     const bool deep = e.msg == YAML::ErrorMsg::BAD_FILE && !e.mark.is_null();

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
 
 #include <yaml-cpp/yaml.h>
 
 #include "model/util/error.h"
+#include "model/util/input_file.h"
 #include "scenario/map_reader.h"
 
 namespace hbal {
@@ -173,10 +173,10 @@ std::string Stem(const std::string& path) { return std::filesystem::path(path).s
 }  // namespace
 
 Study LoadStudy(const std::string& path) {
-  if (!std::ifstream(path).good()) throw Error(path + ": cannot open file");
+  const std::string text = ReadInputFile(path);  // a regular file: never a wait on a FIFO
   YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
   }

@@ -2,9 +2,9 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "model/util/error.h"
+#include "model/util/input_file.h"
 #include "model/util/output_file.h"
 #include "study/limit.h"
 #include "study/run_folder.h"
@@ -35,10 +35,9 @@ nlohmann::json AtPath(const nlohmann::json& root, const std::string& path) {
 }
 
 nlohmann::json ReadJson(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open file");
+  const std::string text = ReadInputFile(path);
   try {
-    return nlohmann::json::parse(in);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw Error(path + ": not valid json: " + e.what());
   }

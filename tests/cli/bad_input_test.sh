@@ -318,6 +318,37 @@ expect_error "sweep late push" "base.yaml:9: the push starts at 0.05 s" \
 expect_error "limit LOW above HIGH" "limit: LOW must be below HIGH, both finite" \
   "$hbal" limit "$in/base.yaml" 'duration={}' 2 1 --out-root "$work/root"
 
+# issue 34: the hostile inputs that got through (each case reproduced on 616bdae)
+# 2. a FIFO for an input file blocked forever (timeout: the test's guard, not its measure)
+mkfifo "$in/fifo"
+variant fifo_robot "s|robot: .*|robot: $in/fifo|"
+expect_error "FIFO as the MJCF" "fifo: is a FIFO, not a regular file" timeout 60 "$hbal" info "$in/fifo"
+expect_error "FIFO as the robot" "fifo_robot.yaml: robot: $in/fifo: is a FIFO, not a regular file" \
+  timeout 60 "$hbal" run "$in/fifo_robot.yaml" --no-render --no-plots --out "$work/out"
+expect_error "FIFO as MODEL.json" "fifo: is a FIFO, not a regular file" timeout 60 "$hbal" modes "$in/fifo"
+expect_error "FIFO as --qpos-file" "fifo: is a FIFO, not a regular file" \
+  timeout 60 "$hbal" derive "$model" --qpos-file "$in/fifo" --contacts $feet -k 2 -o "$work/m.json"
+expect_error "FIFO as the scenario" "fifo: is a FIFO, not a regular file" timeout 60 "$hbal" run "$in/fifo"
+expect_error "FIFO as the study" "fifo: is a FIFO, not a regular file" timeout 60 "$hbal" study "$in/fifo"
+expect_error "a device as the MJCF" "/dev/zero: is a character device, not a regular file" \
+  timeout 60 "$hbal" info /dev/zero
+# 12. an unreadable file said "bad file: F" with no reason, or was an internal error
+expect_error "scenario that cannot be read" "/proc/self/mem: cannot read file: Input/output error" \
+  "$hbal" run /proc/self/mem
+# unreadable: as another user when root (root reads any file), the folders left passable
+cp "$in/base.yaml" "$in/locked.yaml"
+cp "$in/study.yaml" "$in/locked_study.yaml"
+chmod 000 "$in/locked.yaml" "$in/locked_study.yaml"
+as_user=()
+if [ "$(id -u)" -eq 0 ]; then
+  chmod 711 "$tmp" "$in" && chmod 777 "$work"
+  as_user=(setpriv --reuid=65534 --regid=65534 --clear-groups)
+fi
+expect_error "unreadable scenario" "locked.yaml: cannot open file: Permission denied" \
+  "${as_user[@]}" "$hbal" run "$in/locked.yaml"
+expect_error "unreadable study" "locked_study.yaml: cannot open file: Permission denied" \
+  "${as_user[@]}" "$hbal" study "$in/locked_study.yaml" --out "$work/out"
+
 echo "$cases cases"
 if [ "$cases" -lt 40 ]; then echo "FAIL only $cases cases"; fail=1; fi
 exit $fail

@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +9,7 @@
 #include "model/pose/pose_ik.h"
 #include "model/pose/stand_pose.h"
 #include "model/util/error.h"
+#include "model/util/input_file.h"
 
 namespace hbal {
 
@@ -36,11 +35,7 @@ std::string PoseLabel(const PoseOptions& options) {
 }
 
 Eigen::VectorXd ReadQposFile(const std::string& path, int nq) {
-  // a folder opens, and its first read throws std::ios_base::failure
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw Error(path + ": is a folder, not a file");
-  std::ifstream in(path);
-  if (!in) throw Error(path + ": cannot open file");
+  const std::string text = ReadInputFile(path);  // a regular file: never a wait on a FIFO
   nlohmann::json value;
   // the values read so far at depth 1: on an error, the index of the entry at fault
   int entries = 0;
@@ -53,7 +48,7 @@ Eigen::VectorXd ReadQposFile(const std::string& path, int nq) {
     return true;
   };
   try {
-    value = nlohmann::json::parse(in, count);
+    value = nlohmann::json::parse(text, count);
   } catch (const nlohmann::json::out_of_range& e) {
     // a number past the range of a double: 1e999
     throw Error(path + ": entry " + std::to_string(entries) + " is not a finite number (" +
