@@ -12,6 +12,7 @@
 #include "model/contact_surface.h"
 #include "model/nnls.h"
 #include "model/util/bit_equal.h"
+#include "model/util/error.h"
 
 namespace hbal {
 namespace {
@@ -75,6 +76,11 @@ ContactTorque ContactTorqueOn(const mjModel* m, mjData* d, const Eigen::VectorXd
                               const Eigen::VectorXd& qvel, const Eigen::VectorXd& qacc,
                               const std::vector<int>& contact_bodies,
                               const std::vector<ContactSurface>* carried) {
+  // without actuators Sᵀ has no columns and nothing holds a pose (its svd would crash)
+  if (m->nu == 0) {
+    throw Error("the model has no actuators: a pose is held by their torques (add a motor per "
+                "joint in <actuator>)");
+  }
   ConstrainedDynamics dyn = ComputeConstrainedDynamics(m, d, qpos, qvel, contact_bodies);
   // the surfaces found at qpos, or the given ones carried there
   std::vector<ContactSurface> surfaces;

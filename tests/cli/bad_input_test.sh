@@ -319,6 +319,15 @@ expect_error "limit LOW above HIGH" "limit: LOW must be below HIGH, both finite"
   "$hbal" limit "$in/base.yaml" 'duration={}' 2 1 --out-root "$work/root"
 
 # issue 34: the hostile inputs that got through (each case reproduced on 616bdae)
+# 1. an MJCF without actuators: SIGSEGV in FactorsOf (holding_torque.cc), a temporary left
+sed '/<actuator>/,/<\/actuator>/d' "$model" > "$in/noact.xml"
+expect_error "derive, no actuators" "noact.xml: the model has no actuators: a pose is held by their torques" \
+  "$hbal" derive "$in/noact.xml" --pose upright --contacts $feet -k 2 -o "$work/m.json"
+expect_error "info --contacts, no actuators" "noact.xml: the model has no actuators" \
+  "$hbal" info "$in/noact.xml" --contacts $feet --pose upright
+variant noact "s|robot: .*|robot: $in/noact.xml|"
+expect_error "run, no actuators" "noact.yaml:5: controller 'balance': the model has no actuators" \
+  run "$in/noact.yaml"
 # 2. a FIFO for an input file blocked forever (timeout: the test's guard, not its measure)
 mkfifo "$in/fifo"
 variant fifo_robot "s|robot: .*|robot: $in/fifo|"

@@ -13,6 +13,17 @@
 
 namespace hbal {
 
+namespace {
+
+// τ₀ (model/holding_torque.cc) needs actuators: the file named before it is asked for
+void RequireActuators(const Robot& robot) {
+  if (robot.nu() > 0) return;
+  throw Error(robot.path() + ": the model has no actuators: a pose is held by their torques (add "
+              "a motor per joint in <actuator>)");
+}
+
+}  // namespace
+
 bool PoseOptions::IsStand() const { return qpos_file.empty() && pose == kStandPoseName; }
 
 std::string PoseLabel(const PoseOptions& options) {
@@ -80,6 +91,7 @@ void CheckPoseContacts(const Robot& robot, const Eigen::VectorXd& qpos,
     throw Error("--contacts at pose " + PoseLabel(options) + ": " + e.what() +
                 (options.IsStand() ? "" : "; --pose stand builds a pose standing on them"));
   }
+  if (!bodies.empty()) RequireActuators(robot);  // τ₀ next
 }
 
 Eigen::VectorXd ResolvePoseOptions(Robot& robot, const PoseOptions& options,
@@ -88,6 +100,7 @@ Eigen::VectorXd ResolvePoseOptions(Robot& robot, const PoseOptions& options,
   const bool stand = options.IsStand() && mj_name2id(robot.model(), mjOBJ_KEY, kStandPoseName) < 0;
   Eigen::VectorXd qpos;
   if (stand) {
+    RequireActuators(robot);  // the stand pose holds τ₀
     StandOptions stand;
     if (options.knee_bend_given) stand.knee_bend = options.knee_bend;
     stand.roles.torso = options.torso;
