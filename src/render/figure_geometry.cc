@@ -55,6 +55,7 @@ void AddModeLines(const mjModel* m, const mjData* d, const Eigen::VectorXd& mode
 
 void DrawFigure(const std::string& script, const nlohmann::json& figure, const std::string& png,
                 const std::string& log) {
+  CheckReplaceable(png);  // the script replaces it: only a regular file or a new name
   const std::vector<std::string> argv = PythonCommand(script, {"", png});
   // the geometry in a registered temporary beside the png, removed whatever happens
   AtomicFile json(png + ".json");

@@ -357,6 +357,28 @@ expect_error "unreadable scenario" "locked.yaml: cannot open file: Permission de
   "${as_user[@]}" "$hbal" run "$in/locked.yaml"
 expect_error "unreadable study" "locked_study.yaml: cannot open file: Permission denied" \
   "${as_user[@]}" "$hbal" study "$in/locked_study.yaml" --out "$work/out"
+# 3. an output that is a device node, a FIFO or a symbolic link was replaced by a regular file
+# (exit 0); the node made here, not /dev/full itself: the test may run on a broken build
+targets=$tmp/targets
+mkdir "$targets"
+mkfifo "$targets/fifo"
+ln -s "$targets/elsewhere.xml" "$targets/link"
+kinds="fifo:-p link:-L"
+if mknod "$targets/full" c 1 7 2>/dev/null; then kinds="$kinds full:-c"; fi
+for kind in $kinds; do
+  name=${kind%:*}
+  expect_error "robot -o $name" "$targets/$name: is a " "$hbal" robot -o "$targets/$name"
+  expect_error "derive -o $name" "$targets/$name: is a " \
+    "$hbal" derive "$model" --pose upright --contacts $feet -k 2 -o "$targets/$name"
+  expect_error "info --save-pose $name" "hbal replaces only a regular file" \
+    "$hbal" info "$model" --contacts $feet --pose upright --save-pose "$targets/$name"
+  if ! test "${kind#*:}" "$targets/$name"; then echo "FAIL $name was replaced"; fail=1; fi
+done
+want="fifo link"
+if [ -e "$targets/full" ]; then want="fifo full link"; fi
+if [ "$(ls -A "$targets" | xargs)" != "$want" ]; then
+  echo "FAIL a temporary or the link's target left: $(ls -A "$targets" | xargs)"; fail=1
+fi
 
 echo "$cases cases"
 if [ "$cases" -lt 40 ]; then echo "FAIL only $cases cases"; fail=1; fi

@@ -1,5 +1,6 @@
 #include "model/util/output_file.h"
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "model/util/error.h"
+#include "model/util/input_file.h"
 
 namespace hbal {
 namespace {
@@ -48,6 +50,13 @@ std::string UniqueTemporaryPath(const std::string& path) {
   throw Error(path + ": more than " + std::to_string(kSlots) + " temporary files at once");
 }
 
+void CheckReplaceable(const std::string& path) {
+  struct stat info;
+  if (lstat(path.c_str(), &info) != 0 || S_ISREG(info.st_mode)) return;
+  throw Error(path + ": is " + FileKind(info.st_mode) +
+              ": hbal replaces only a regular file (name a new file)");
+}
+
 void ReleaseTemporary(const std::string& temporary) {
   for (Slot& slot : slots) {
     if (slot.state.load() != kRegistered || temporary != slot.path) continue;
@@ -70,8 +79,9 @@ int RegisteredTemporaries() {
   return n;
 }
 
-AtomicFile::AtomicFile(std::string path)
-    : path_(std::move(path)), temporary_(UniqueTemporaryPath(path_)) {
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  CheckReplaceable(path_);
+  temporary_ = UniqueTemporaryPath(path_);
   // "e": close-on-exec, so a child started meanwhile does not hold the file open
   stream_ = std::fopen(temporary_.c_str(), "wbe");
   if (!stream_) {
@@ -101,8 +111,16 @@ void AtomicFile::Commit() {
   const int closed = std::fclose(stream_);
   stream_ = nullptr;
   if (closed != 0 && reason.empty()) reason = std::strerror(errno);
-  if (reason.empty() && std::rename(temporary_.c_str(), path_.c_str()) != 0) {
-    reason = std::strerror(errno);
+  if (reason.empty()) {
+    // the target may have become a device or a link meanwhile
+    try {
+      CheckReplaceable(path_);
+    } catch (const Error&) {
+      std::remove(temporary_.c_str());
+      ReleaseTemporary(temporary_);
+      throw;
+    }
+    if (std::rename(temporary_.c_str(), path_.c_str()) != 0) reason = std::strerror(errno);
   }
   if (!reason.empty()) std::remove(temporary_.c_str());
   ReleaseTemporary(temporary_);

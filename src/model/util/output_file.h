@@ -12,6 +12,11 @@ namespace hbal {
 // signal handler can remove it; ReleaseTemporary forgets it once renamed or removed. throws
 // Error naming path when it has no file name, is too long or too many are registered at once
 std::string UniqueTemporaryPath(const std::string& path);
+
+// throws Error naming path when it exists and is no regular file (a device, a FIFO, a symbolic
+// link, a folder): a file written through a temporary replaces only a regular file, never a
+// device node or a link with a file of its own
+void CheckReplaceable(const std::string& path);
 void ReleaseTemporary(const std::string& temporary);
 // async-signal-safe: unlinks every registered temporary (fixed-size static table, no malloc)
 void RemoveTemporaries();
@@ -22,7 +27,8 @@ int RegisteredTemporaries();
 // closes and renames it to path; destroyed uncommitted it removes the temporary.
 class AtomicFile {
  public:
-  explicit AtomicFile(std::string path);  // throws Error naming path
+  // throws Error naming path (CheckReplaceable, or the temporary cannot be made)
+  explicit AtomicFile(std::string path);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;

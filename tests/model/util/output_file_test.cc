@@ -1,5 +1,7 @@
 #include "model/util/output_file.h"
 
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -110,6 +112,46 @@ TEST_F(OutputFileTest, RenameOntoAFolderThrowsAndRemovesTheTemporary) {
   fs::create_directories(dir_ + "/sub/inner");
   EXPECT_THROW(WriteFileAtomically(dir_ + "/sub", "x"), Error);
   EXPECT_EQ(Names(dir_), std::vector<std::string>{"sub"});
+}
+
+// issue 34, item 3: `-o /dev/full`, a FIFO or a link as the output was replaced by a file
+TEST_F(OutputFileTest, ADeviceAFifoOrALinkIsNeverReplaced) {
+  const std::string fifo = dir_ + "/fifo", link = dir_ + "/link", target = dir_ + "/target";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_symlink(target, link);
+  std::vector<std::string> paths = {fifo, link};
+  // a character device of its own (/dev/full's numbers), where this process may make one
+  const std::string device = dir_ + "/full";
+  if (mknod(device.c_str(), S_IFCHR | 0600, makedev(1, 7)) == 0) paths.push_back(device);
+  for (const std::string& path : paths) {
+    try {
+      WriteFileAtomically(path, "x");
+      FAIL() << "replaced " << path;
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": is a ", 0), 0u) << e.what();
+      EXPECT_NE(std::string(e.what()).find("hbal replaces only a regular file"),
+                std::string::npos) << e.what();
+    }
+  }
+  struct stat info;
+  ASSERT_EQ(lstat(fifo.c_str(), &info), 0);
+  EXPECT_TRUE(S_ISFIFO(info.st_mode));
+  ASSERT_EQ(lstat(link.c_str(), &info), 0);
+  EXPECT_TRUE(S_ISLNK(info.st_mode));
+  EXPECT_FALSE(fs::exists(target));
+  if (paths.size() == 3) {
+    ASSERT_EQ(lstat(device.c_str(), &info), 0);
+    EXPECT_TRUE(S_ISCHR(info.st_mode));
+  }
+  // and one that becomes a FIFO while the file is written: the commit refuses it
+  const std::string late = dir_ + "/late";
+  AtomicFile file(late);
+  std::fputs("x", file.stream());
+  ASSERT_EQ(mkfifo(late.c_str(), 0600), 0);
+  EXPECT_THROW(file.Commit(), Error);
+  ASSERT_EQ(lstat(late.c_str(), &info), 0);
+  EXPECT_TRUE(S_ISFIFO(info.st_mode));
+  EXPECT_EQ(Names(dir_).size(), paths.size() + 1);  // no temporary left
 }
 
 TEST_F(OutputFileTest, RemoveTemporariesUnlinksEveryRegisteredOne) {
