@@ -37,13 +37,15 @@ def robot_view(ax, x=0.0, y=0.0, half=0.35, top=1.6, zoom=1.4, bottom=0.0):
 def save(fig, png, dpi=100):
     """writes to a temporary name of this process's own and renames it: no half-written png;
     the temporary removed on any error, or on SIGTERM (hbal stopped by a signal). every
-    script's figures go through here (plot_models.py, plot_run.py). png must be a regular file
-    or a new name (never a device, a FIFO or a link replaced)."""
+    script's figures go through here (plot_models.py, plot_run.py). the temporary has hbal's
+    form, .hbal-tmp.PID.N.NAME (src/model/util/output_file.h), so that a next run removes it
+    if this process was killed; png must be a regular file or a new name (never a device, a
+    FIFO or a link replaced)."""
     folder, name = os.path.split(png)
     if os.path.lexists(png) and not stat.S_ISREG(os.lstat(png).st_mode):
         plt.close(fig)
         sys.exit("%s: is not a regular file: hbal replaces only a regular file" % png)
-    tmp = os.path.join(folder, ".%s.tmp.%d" % (name, os.getpid()))
+    tmp = os.path.join(folder, ".hbal-tmp.%d.0.%s" % (os.getpid(), name))
     try:
         fig.savefig(tmp, dpi=dpi, format="png")
         os.replace(tmp, png)

@@ -8,16 +8,18 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "model/util/error.h"
+#include "model/util/input_file.h"
 #include "model/util/output_file.h"
 
 namespace hbal {
@@ -36,6 +38,26 @@ std::vector<std::string> Components(const std::string& relative) {
 
 bool IsFolder(const std::string& relative) { return !relative.empty() && relative.back() == '/'; }
 
+// the manifest's marks: hbal's own, and the form of its "files"
+constexpr const char* kWrittenBy = "hbal";
+constexpr int kManifestFormat = 1;
+
+// snapshots/t_SS.SS.png, as render/scenario_recorder.cc names a snapshot
+bool IsSnapshot(const std::string& relative) {
+  const std::string prefix = "snapshots/t_", suffix = ".png";
+  if (relative.size() <= prefix.size() + suffix.size() || relative.rfind(prefix, 0) != 0 ||
+      relative.compare(relative.size() - suffix.size(), suffix.size(), suffix) != 0) {
+    return false;
+  }
+  const std::string time =
+      relative.substr(prefix.size(), relative.size() - prefix.size() - suffix.size());
+  const size_t dot = time.find('.');
+  auto digit_or_dot = [](unsigned char c) { return c == '.' || std::isdigit(c); };
+  return dot != std::string::npos && dot > 0 && time.size() - dot == 3 &&
+         std::all_of(time.begin(), time.end(), digit_or_dot) &&
+         std::count(time.begin(), time.end(), '.') == 1;
+}
+
 // a name inside the folder: relative, no empty, "." or ".." component, not the manifest; a
 // folder's ends with '/'
 bool Inside(std::string relative) {
@@ -49,7 +71,7 @@ bool Inside(std::string relative) {
 
 // unlinks FOLDER/relative (a folder's, "NAME/", only when empty) without following a symbolic
 // link on the way, then removes the folders on the way that are left empty; a name that is
-// missing, or a folder listed as a file, stays
+// missing, a folder listed as a file or anything but a regular file (a FIFO, a link) stays
 void RemoveListed(int folder, std::string relative) {
   const bool is_folder = IsFolder(relative);
   if (is_folder) relative.pop_back();
@@ -61,7 +83,10 @@ void RemoveListed(int folder, std::string relative) {
     if (dir < 0) break;
     dirs.push_back(dir);
   }
-  if (dirs.size() == parts.size()) {
+  struct stat info;
+  if (dirs.size() == parts.size() &&
+      fstatat(dirs.back(), parts.back().c_str(), &info, AT_SYMLINK_NOFOLLOW) == 0 &&
+      (is_folder ? S_ISDIR(info.st_mode) : S_ISREG(info.st_mode))) {
     unlinkat(dirs.back(), parts.back().c_str(), is_folder ? AT_REMOVEDIR : 0);
   }
   for (size_t i = dirs.size() - 1; i > 0; --i) {
@@ -70,24 +95,10 @@ void RemoveListed(int folder, std::string relative) {
   }
 }
 
-// the pid in a temporary's name ".NAME.tmp.PID" or ".NAME.tmp.PID.N" (UniqueTemporaryPath,
-// the plot scripts), 0 for any other name
-pid_t TemporaryOwner(const std::string& name) {
-  const size_t tmp = name.rfind(".tmp.");
-  if (name.size() < 2 || name[0] != '.' || tmp == std::string::npos || tmp == 0) return 0;
-  const std::string rest = name.substr(tmp + 5);
-  const size_t dot = rest.find('.');
-  const std::string pid = rest.substr(0, dot);
-  const std::string n = dot == std::string::npos ? "0" : rest.substr(dot + 1);
-  auto digits = [](const std::string& s) {
-    return !s.empty() && s.size() < 10 &&
-           std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-  };
-  return digits(pid) && digits(n) ? static_cast<pid_t>(std::stol(pid)) : 0;
-}
-
 // the temporaries in FOLDER/sub of processes that no longer exist: a run killed outright
-// (SIGKILL, no handler) left them; with the lock held no live run of ours writes here
+// (SIGKILL, no handler) left them; with the lock held no live run of ours writes here. only
+// hbal's own form of name (".hbal-tmp.PID.N.NAME", model/util/output_file.h), and regular
+// files: a user's ".notes.tmp.999999" stays
 void RemoveDeadTemporaries(int folder, const char* sub) {
   const int dir = openat(folder, sub, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
   if (dir < 0) return;
@@ -98,8 +109,14 @@ void RemoveDeadTemporaries(int folder, const char* sub) {
   }
   std::vector<std::string> dead;
   while (const dirent* entry = readdir(stream)) {
-    const pid_t owner = TemporaryOwner(entry->d_name);
-    if (owner > 0 && kill(owner, 0) != 0 && errno == ESRCH) dead.push_back(entry->d_name);
+    const long owner = TemporaryOwner(entry->d_name);
+    if (owner <= 0 || owner > std::numeric_limits<pid_t>::max()) continue;
+    struct stat info;
+    if (fstatat(dirfd(stream), entry->d_name, &info, AT_SYMLINK_NOFOLLOW) != 0 ||
+        !S_ISREG(info.st_mode)) {
+      continue;
+    }
+    if (kill(static_cast<pid_t>(owner), 0) != 0 && errno == ESRCH) dead.push_back(entry->d_name);
   }
   for (const std::string& name : dead) unlinkat(dirfd(stream), name.c_str(), 0);
   closedir(stream);
@@ -112,22 +129,56 @@ std::string Trimmed(std::string path) {
 
 }  // namespace
 
+bool IsRunFile(const std::string& relative) {
+  static const char* const kNames[] = {
+      "summary.json", "trajectory.csv", "q.png",     "q_fidelity.png", "forces.png",
+      "com.png",      "joints.png",     "models.png", "plot.log",      "robot.xml",
+      "filmstrip.png", "video.mp4",     "snapshots/"};
+  for (const char* name : kNames) {
+    if (relative == name) return true;
+  }
+  return IsSnapshot(relative);
+}
+
 std::vector<std::string> ReadManifest(const std::string& folder) {
   const std::string path = folder + "/" + kManifestName;
-  std::ifstream in(path);
-  if (!in) return {};
+  struct stat info;
+  if (lstat(path.c_str(), &info) != 0 && errno == ENOENT) return {};
+  const std::string refuse = "; give another output folder, or remove it to reuse this one";
+  if (S_ISLNK(info.st_mode)) {
+    throw Error(path + ": is a symbolic link, not hbal's manifest" + refuse);
+  }
+  std::string text;
+  try {
+    text = ReadInputFile(path);
+  } catch (const Error& e) {
+    throw Error(e.what() + refuse);
+  }
   nlohmann::json json;
   try {
-    json = nlohmann::json::parse(in);
+    json = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
-    throw Error(path + ": not a manifest of hbal (" + e.what() + "); remove it to reuse the folder");
+    throw Error(path + ": not a manifest of hbal (" + e.what() + ")" + refuse);
   }
-  if (!json.is_object() || !json.contains("files") || !json["files"].is_array()) {
-    throw Error(path + ": not a manifest of hbal (no \"files\" list); remove it to reuse the folder");
+  // another program's manifest.json is never obeyed: hbal's says so, and lists only the
+  // names a run writes
+  if (!json.is_object() || json.value("written_by", nlohmann::json()) != kWrittenBy) {
+    throw Error(path + ": not a manifest of hbal (no \"written_by\": \"hbal\")" + refuse);
+  }
+  // format 1 and the manifests before it had (no "format"): the same "files"
+  const nlohmann::json format = json.value("format", nlohmann::json(kManifestFormat));
+  if (format != kManifestFormat) {
+    throw Error(path + ": a manifest of format " + format.dump() + ", not " +
+                std::to_string(kManifestFormat) + " (another version of hbal)" + refuse);
+  }
+  if (!json.contains("files") || !json["files"].is_array()) {
+    throw Error(path + ": not a manifest of hbal (no \"files\" list)" + refuse);
   }
   std::vector<std::string> names;
   for (const nlohmann::json& name : json["files"]) {
-    if (name.is_string() && Inside(name.get<std::string>())) names.push_back(name);
+    if (name.is_string() && Inside(name.get<std::string>()) && IsRunFile(name)) {
+      names.push_back(name);
+    }
   }
   return names;
 }
@@ -173,6 +224,8 @@ void OutputFolder::List(const std::vector<std::string>& paths) {
     const std::string prefix = path_ + "/";
     const std::string relative = path.rfind(prefix, 0) == 0 ? path.substr(prefix.size()) : "";
     if (!Inside(relative)) throw Error(path + ": not a file inside the output folder " + path_);
+    // a file a next run would not remove (IsRunFile) is a name to add there
+    if (!IsRunFile(relative)) throw Error(path + ": not a name of a run's files (IsRunFile)");
     if (std::find(listed_.begin(), listed_.end(), relative) != listed_.end()) continue;
     listed_.push_back(relative);
     added = true;
@@ -191,7 +244,8 @@ void OutputFolder::Finish() {
 }
 
 void OutputFolder::WriteManifest() const {
-  nlohmann::json json = {{"written_by", "hbal"},
+  nlohmann::json json = {{"written_by", kWrittenBy},
+                         {"format", kManifestFormat},
                          {"about", "the files of the last run in this folder, which the next "
                                    "run into it removes first"},
                          {"files", listed_}};

@@ -14,8 +14,9 @@ class OutputFolder {
  public:
   // creates the folder, locks it (Error "<folder>: another run is using this folder" when
   // another process holds the lock) and removes every file the folder's manifest lists (names
-  // inside the folder only; nothing else, so a file of the user's stays) and the temporaries
-  // (".NAME.tmp.PID...", here and in snapshots/) of processes that no longer exist
+  // a run writes, inside the folder only; nothing else, so a file of the user's stays) and
+  // hbal's temporaries (".hbal-tmp.PID.N.NAME", here and in snapshots/) of processes that no
+  // longer exist. a manifest.json hbal did not write is an Error, and nothing is removed
   explicit OutputFolder(std::string path);
   // releases the lock (so does the end of the process, a signal's too)
   ~OutputFolder();
@@ -29,7 +30,8 @@ class OutputFolder {
   std::string File(const std::string& relative) const { return path_ + "/" + relative; }
   // adds FOLDER/... files (and folders, "FOLDER/NAME/", removed by the next run when empty) to
   // the manifest and rewrites it (atomically) before they are written, so an interrupted run's
-  // files are removed by the next; throws Error for a path outside the folder
+  // files are removed by the next; throws Error for a path outside the folder or a name that
+  // is not IsRunFile
   void List(const std::vector<std::string>& paths);
   // the final manifest: of the files listed, those that exist
   void Finish();
@@ -45,8 +47,14 @@ class OutputFolder {
   std::vector<std::string> listed_;
 };
 
+// whether `relative` is a name a run writes into its folder (study/run_folder.cc,
+// render/scenario_recorder.cc: summary.json, ..., "snapshots/", snapshots/t_SS.SS.png): the
+// only names a manifest may list
+bool IsRunFile(const std::string& relative);
+
 // the relative names of FOLDER/manifest.json ([] when there is none); throws Error naming it
-// when it is not a manifest. names that are absolute, empty or hold "." or ".." are left out
+// when it is not hbal's (no "written_by": "hbal", another format, a folder or a link). names
+// that are absolute, empty, hold "." or "..", or are no IsRunFile are left out
 std::vector<std::string> ReadManifest(const std::string& folder);
 
 }  // namespace hbal

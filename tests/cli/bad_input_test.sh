@@ -379,6 +379,10 @@ if [ -e "$targets/full" ]; then want="fifo full link"; fi
 if [ "$(ls -A "$targets" | xargs)" != "$want" ]; then
   echo "FAIL a temporary or the link's target left: $(ls -A "$targets" | xargs)"; fail=1
 fi
+# 7. manifest.json a folder: exit 2, "internal error: basic_filebuf::underflow"
+mkdir -p "$in/mfolder/manifest.json"
+expect_error "manifest.json is a folder" "mfolder/manifest.json: is a folder, not a file; give another output folder" \
+  "$hbal" run "$in/base.yaml" --no-render --no-plots --out "$in/mfolder"
 
 echo "$cases cases"
 if [ "$cases" -lt 40 ]; then echo "FAIL only $cases cases"; fail=1; fi

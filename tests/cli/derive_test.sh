@@ -47,5 +47,5 @@ PY
 err=$("$hbal" modes "$tmp/model.json" --render "$tmp/no/such/dir/modes.png" 2>&1 >/dev/null) && {
   echo "modes --render into a missing folder succeeded"; exit 1; }
 grep -q "no/such/dir" <<<"$err" || { echo "error does not name the path: $err"; exit 1; }
-[ -z "$(find "$tmp" -name '*.tmp*')" ] || { echo "temporary files left"; exit 1; }
+[ -z "$(find "$tmp" -name '.hbal-tmp.*' -o -name '*.tmp*')" ] || { echo "temporary files left"; exit 1; }
 echo "ok"

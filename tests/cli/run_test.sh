@@ -36,7 +36,7 @@ check "run prints the push's ankle-strategy bound" \
   grep -q "push at chest: 100 N, ankle-strategy bound" "$tmp/run.log"
 check "run says no joint reached its range" \
   grep -q "joint limits reached while controlled: none" "$tmp/run.log"
-check "no temporary files are left" test -z "$(find "$out" -name '*.tmp*')"
+check "no temporary files are left" test -z "$(find "$out" -name '.hbal-tmp.*' -o -name '*.tmp*')"
 check "four snapshots at 0.0, 0.1, 0.2, 0.3 s" test "$(ls "$out/snapshots" | wc -l)" -eq 4
 python3 - "$out/summary.json" "$out/trajectory.csv" <<'PY' || fail=1
 import csv, json, sys
@@ -170,4 +170,5 @@ check "broken scenario exits 1" test $code -eq 1
 check "broken scenario gives one line naming file and line ($err)" \
   test "$(printf '%s\n' "$err" | grep -c .)" -eq 1 -a -n "$(grep -F "broken.yaml:3:" <<<"$err")"
 check "broken scenario leaves no output" test ! -e "$tmp/broken_out"
+
 exit $fail

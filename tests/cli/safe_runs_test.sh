@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # runs that are safe (issue 16, items 3 and 4): an output path a shell would mangle, one run per
 # folder (a lock), no stale files from the previous run (the manifest), and SIGINT / SIGTERM
-# leaving no temporary behind, here or in /tmp.
+# leaving no temporary behind, here or in /tmp. and runs that cannot be tricked (issue 34): a
+# manifest.json hbal did not write, files that look like temporaries.
 set -u
 hbal=$1
 repo=$2
@@ -20,8 +21,8 @@ expected() {
     "$1/summary.json" 2>/dev/null
   echo $?
 }
-# temporaries of hbal and its children: .NAME.tmp.PID[.N] (and the old NAME.tmp*)
-temporaries() { find "$1" -name '*.tmp*'; }
+# temporaries of hbal and its children: .hbal-tmp.PID.N.NAME (and the old .NAME.tmp.PID[.N])
+temporaries() { find "$1" -name '.hbal-tmp.*' -o -name '*.tmp*'; }
 # what /tmp holds that a run could have left there (ffmpeg's old log, a temporary)
 tmp_litter() { ls -A /tmp | grep -E 'ffmpeg|\.tmp\.' | sort; }
 small=(--set render.width=160 --set render.height=120)
@@ -110,7 +111,7 @@ for signal in INT:130 TERM:143; do
   # and until it renders: a snapshot written and ffmpeg's temporary video open, so the
   # handler has a child to stop and a temporary to remove
   for _ in $(seq 600); do
-    ls -A "$sig" 2>/dev/null | grep -q "^\.video\.mp4\.tmp\.$pid\." &&
+    ls -A "$sig" 2>/dev/null | grep -q "^\.hbal-tmp\.$pid\.[0-9]*\.video\.mp4$" &&
       ls "$sig/snapshots" 2>/dev/null | grep -q png && break
     sleep 0.05
   done
@@ -128,4 +129,56 @@ check "signals: nothing left in /tmp" test "$(tmp_litter)" = "$litter_before"
 code=$?
 check "signals: the next run into the folder runs ($code)" test "$code" -eq "$(expected "$sig")"
 check "signals: and removes the interrupted run's snapshots" test ! -e "$sig/snapshots"
+# 6. a manifest.json hbal did not write (issue 34, item 5): its files were deleted. now the run
+# refuses the folder with one line and nothing in it changes
+web=$tmp/web
+mkdir "$web"
+echo "mine" > "$web/precious.txt"
+echo "mine" > "$web/index.html"
+echo '{"name": "my webapp", "files": ["precious.txt", "index.html"]}' > "$web/manifest.json"
+cp "$web/manifest.json" "$tmp/web_manifest.json"
+err=$("$hbal" run "$scenario" --set duration=0.3 --no-render --no-plots --out "$web" 2>&1 \
+  >/dev/null)
+code=$?
+check "foreign manifest: exit 1 ($code)" test $code -eq 1
+want="hbal: error: $web/manifest.json: not a manifest of hbal (no \"written_by\": \"hbal\"); give"
+want="$want another output folder, or remove it to reuse this one"
+check "foreign manifest: one line naming it ($err)" test "$err" = "$want"
+check "foreign manifest: its files survive" \
+  test "$(cat "$web/precious.txt" "$web/index.html" | xargs)" = "mine mine"
+check "foreign manifest: it is untouched, nothing added" \
+  test "$(ls -A "$web" | xargs)" = "index.html manifest.json precious.txt" -a \
+  "$(cat "$web/manifest.json")" = "$(cat "$tmp/web_manifest.json")"
+
+# 7. files that look like temporaries of a dead process (issue 34, item 6: deleted by the first
+# run into the folder) stay; hbal's own, of a run killed outright (SIGKILL), go
+sh -c 'exit 0' &
+dead=$!
+wait $dead
+look=$tmp/lookalikes
+mkdir -p "$look/snapshots"
+users=(.backup.tmp.999999 .vimrc.tmp.4000000.1 snapshots/.holiday.tmp.123456 ".notes.tmp.$dead"
+       ".video.mp4.tmp.$dead.3" "snapshots/.t_00.00.png.tmp.$dead")
+for name in "${users[@]}"; do echo "mine" > "$look/$name"; done
+"$hbal" run "$scenario" --set duration=0.3 "${small[@]}" --no-plots --out "$look" \
+  > "$tmp/look.log" 2>&1 &
+pid=$!
+for _ in $(seq 600); do
+  ls -A "$look" | grep -q "^\.hbal-tmp\.$pid\.[0-9]*\.video\.mp4$" && break
+  sleep 0.05
+done
+kill -KILL $pid
+wait $pid 2>/dev/null
+# its ffmpeg ends at the end of its input
+for _ in $(seq 600); do [ -z "$(pgrep -f -- "$look")" ] && break; sleep 0.05; done
+killed=$(ls -A "$look" | grep -c "^\.hbal-tmp\.$pid\.")
+check "lookalikes: the killed run left its temporaries ($killed)" test "$killed" -ge 1
+"$hbal" run "$scenario" --set duration=0.3 "${small[@]}" --no-plots --out "$look" \
+  > "$tmp/look2.log" 2>&1
+for name in "${users[@]}"; do
+  check "lookalikes: the user's $name survives" test "$(cat "$look/$name")" = "mine"
+done
+left=$(ls -A "$look" "$look/snapshots" | grep hbal-tmp | xargs)
+check "lookalikes: the killed run's temporaries are gone ($left)" test -z "$left"
+
 exit $fail

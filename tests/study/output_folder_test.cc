@@ -29,9 +29,11 @@ class OutputFolderTest : public ::testing::Test {
     fs::create_directories(fs::path(path).parent_path());
     std::ofstream(path) << "x";
   }
+  // a manifest as hbal writes it, with `files`
   void WriteManifest(const std::string& files) {
     fs::create_directories(run_);
-    std::ofstream(run_ + "/manifest.json") << "{\"files\": " << files << "}";
+    std::ofstream(run_ + "/manifest.json")
+        << "{\"written_by\": \"hbal\", \"format\": 1, \"files\": " << files << "}";
   }
   hbal::testing::ScopedTempDir folder_{"output_folder"};  // removed with the fixture
   std::string dir_, run_;
@@ -41,14 +43,14 @@ TEST_F(OutputFolderTest, ARunRemovesWhatTheLastListedAndNothingElse) {
   {
     OutputFolder folder(run_);
     EXPECT_TRUE(folder.created());
-    folder.List({run_ + "/summary.json", run_ + "/snapshots/", run_ + "/snapshots/t_0.png"});
+    folder.List({run_ + "/summary.json", run_ + "/snapshots/", run_ + "/snapshots/t_00.00.png"});
     Touch(run_ + "/summary.json");
-    Touch(run_ + "/snapshots/t_0.png");
+    Touch(run_ + "/snapshots/t_00.00.png");
     folder.Finish();
   }
   Touch(run_ + "/notes.txt");  // the user's
   EXPECT_EQ(ReadManifest(run_),
-            (std::vector<std::string>{"summary.json", "snapshots/", "snapshots/t_0.png"}));
+            (std::vector<std::string>{"summary.json", "snapshots/", "snapshots/t_00.00.png"}));
   OutputFolder next(run_);
   EXPECT_FALSE(next.created());
   EXPECT_FALSE(fs::exists(run_ + "/summary.json"));
@@ -72,11 +74,13 @@ TEST_F(OutputFolderTest, AManifestCannotRemoveAnythingOutsideTheFolder) {
   // a folder of the run replaced by a link to another folder: not followed
   fs::create_directory_symlink(dir_ + "/elsewhere", run_ + "/snapshots");
   WriteManifest("[\"../outside.txt\", \"" + dir_ + "/outside.txt\", \"./x/../../outside.txt\", "
-                "\"snapshots/victim.txt\", \"\", 7, \"manifest.json\"]");
-  EXPECT_TRUE(ReadManifest(run_) == std::vector<std::string>{"snapshots/victim.txt"});
+                "\"snapshots/t_00.00.png\", \"\", 7, \"manifest.json\"]");
+  Touch(dir_ + "/elsewhere/t_00.00.png");
+  EXPECT_TRUE(ReadManifest(run_) == std::vector<std::string>{"snapshots/t_00.00.png"});
   OutputFolder folder(run_);
   EXPECT_TRUE(fs::exists(dir_ + "/outside.txt"));
   EXPECT_TRUE(fs::exists(dir_ + "/elsewhere/victim.txt"));
+  EXPECT_TRUE(fs::exists(dir_ + "/elsewhere/t_00.00.png"));
   EXPECT_THROW(folder.List({dir_ + "/outside.txt"}), Error);
   EXPECT_THROW(folder.List({run_ + "/../outside.txt"}), Error);
 }
@@ -91,6 +95,72 @@ TEST_F(OutputFolderTest, AManifestThatIsNotOneIsAnErrorNamingIt) {
     EXPECT_EQ(std::string(e.what()).rfind(run_ + "/manifest.json: not a manifest of hbal", 0), 0u)
         << e.what();
   }
+}
+
+// issue 34, item 5: {"name": "my webapp", "files": ["precious.txt", "index.html"]} was obeyed
+TEST_F(OutputFolderTest, AManifestHbalDidNotWriteIsRefusedAndNothingRemoved) {
+  fs::create_directories(run_);
+  Touch(run_ + "/precious.txt");
+  Touch(run_ + "/summary.json");
+  const std::string foreign =
+      "{\"name\": \"my webapp\", \"files\": [\"precious.txt\", \"summary.json\"]}";
+  std::ofstream(run_ + "/manifest.json") << foreign;
+  try {
+    OutputFolder folder(run_);
+    FAIL() << "obeyed a manifest hbal did not write";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              run_ + "/manifest.json: not a manifest of hbal (no \"written_by\": \"hbal\"); give "
+                     "another output folder, or remove it to reuse this one");
+  }
+  EXPECT_TRUE(fs::exists(run_ + "/precious.txt"));
+  EXPECT_TRUE(fs::exists(run_ + "/summary.json"));
+  std::ifstream in(run_ + "/manifest.json");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), foreign);  // untouched
+  // a format of another version is refused too
+  std::ofstream(run_ + "/manifest.json")
+      << "{\"written_by\": \"hbal\", \"format\": 2, \"files\": []}";
+  EXPECT_THROW(OutputFolder folder(run_), Error);
+}
+
+TEST_F(OutputFolderTest, AManifestListsOnlyTheNamesARunWrites) {
+  // hbal's mark, but names hbal never writes: those stay
+  WriteManifest("[\"precious.txt\", \"index.html\", \"snapshots/mine.png\", \"summary.json\"]");
+  for (const char* name : {"precious.txt", "index.html", "snapshots/mine.png", "summary.json"}) {
+    Touch(run_ + "/" + name);
+  }
+  { OutputFolder folder(run_); }
+  EXPECT_TRUE(fs::exists(run_ + "/precious.txt"));
+  EXPECT_TRUE(fs::exists(run_ + "/index.html"));
+  EXPECT_TRUE(fs::exists(run_ + "/snapshots/mine.png"));
+  EXPECT_FALSE(fs::exists(run_ + "/summary.json"));
+  for (const char* name : {"summary.json", "trajectory.csv", "video.mp4", "snapshots/",
+                           "snapshots/t_00.20.png", "snapshots/t_123.40.png", "plot.log"}) {
+    EXPECT_TRUE(IsRunFile(name)) << name;
+  }
+  for (const char* name : {"precious.txt", "snapshots/t_0.png", "snapshots/t_.20.png",
+                           "snapshots/t_00.2x.png", "snapshots/t_00.20.png/", "q.png/", "x/"}) {
+    EXPECT_FALSE(IsRunFile(name)) << name;
+  }
+  // and a run lists no other name
+  OutputFolder folder(run_);
+  EXPECT_THROW(folder.List({run_ + "/precious.txt"}), Error);
+}
+
+// issue 34, item 7: a folder there was an internal error
+TEST_F(OutputFolderTest, AManifestThatIsAFolderOrALinkIsAnErrorNamingIt) {
+  fs::create_directories(run_ + "/manifest.json");
+  try {
+    OutputFolder folder(run_);
+    FAIL() << "no error for a folder as the manifest";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(run_ + "/manifest.json: is a folder, not a file", 0),
+              0u) << e.what();
+  }
+  fs::remove(run_ + "/manifest.json");
+  Touch(dir_ + "/other.json");
+  fs::create_symlink(dir_ + "/other.json", run_ + "/manifest.json");
+  EXPECT_THROW(OutputFolder folder(run_), Error);
 }
 
 TEST_F(OutputFolderTest, ASecondHolderOfTheFolderIsRefusedWithOneLine) {
@@ -131,17 +201,26 @@ TEST_F(OutputFolderTest, TemporariesOfDeadProcessesAreRemovedLiveOnesStay) {
   if (child == 0) _exit(0);
   waitpid(child, nullptr, 0);
   const std::string dead = std::to_string(child), live = std::to_string(getpid());
-  Touch(run_ + "/.video.mp4.tmp." + dead + ".3");
-  Touch(run_ + "/snapshots/.t_00.20.png.tmp." + dead + ".9");
-  Touch(run_ + "/.q.png.tmp." + dead);  // the plot scripts' form
-  Touch(run_ + "/.summary.json.tmp." + live + ".1");
-  Touch(run_ + "/.my.tmp.notes");  // not a temporary's name
+  Touch(run_ + "/.hbal-tmp." + dead + ".3.video.mp4");
+  Touch(run_ + "/snapshots/.hbal-tmp." + dead + ".9.t_00.20.png");
+  Touch(run_ + "/.hbal-tmp." + dead + ".0.q.png");  // the plot scripts'
+  Touch(run_ + "/.hbal-tmp." + live + ".1.summary.json");
+  // names a user may have, with that dead pid (issue 34, item 6: these were removed)
+  const std::vector<std::string> users = {
+      "/.my.tmp.notes", "/.backup.tmp." + dead, "/.vimrc.tmp." + dead + ".1",
+      "/snapshots/.holiday.tmp." + dead, "/.video.mp4.tmp." + dead + ".3"};
+  for (const std::string& name : users) Touch(run_ + name);
+  // hbal's form, but a folder or a link: not a temporary hbal made
+  fs::create_directories(run_ + "/.hbal-tmp." + dead + ".4.folder");
+  fs::create_symlink(run_ + "/.my.tmp.notes", run_ + "/.hbal-tmp." + dead + ".5.link");
   OutputFolder folder(run_);
-  EXPECT_FALSE(fs::exists(run_ + "/.video.mp4.tmp." + dead + ".3"));
-  EXPECT_FALSE(fs::exists(run_ + "/snapshots/.t_00.20.png.tmp." + dead + ".9"));
-  EXPECT_FALSE(fs::exists(run_ + "/.q.png.tmp." + dead));
-  EXPECT_TRUE(fs::exists(run_ + "/.summary.json.tmp." + live + ".1"));
-  EXPECT_TRUE(fs::exists(run_ + "/.my.tmp.notes"));
+  EXPECT_FALSE(fs::exists(run_ + "/.hbal-tmp." + dead + ".3.video.mp4"));
+  EXPECT_FALSE(fs::exists(run_ + "/snapshots/.hbal-tmp." + dead + ".9.t_00.20.png"));
+  EXPECT_FALSE(fs::exists(run_ + "/.hbal-tmp." + dead + ".0.q.png"));
+  EXPECT_TRUE(fs::exists(run_ + "/.hbal-tmp." + live + ".1.summary.json"));
+  for (const std::string& name : users) EXPECT_TRUE(fs::exists(run_ + name)) << name;
+  EXPECT_TRUE(fs::exists(run_ + "/.hbal-tmp." + dead + ".4.folder"));
+  EXPECT_TRUE(fs::is_symlink(run_ + "/.hbal-tmp." + dead + ".5.link"));
 }
 
 }  // namespace

@@ -37,8 +37,8 @@ std::string UniqueTemporaryPath(const std::string& path) {
   const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
   if (name.empty() || name == "." || name == "..") throw Error(path + ": not a file name");
-  const std::string temporary = dir + "." + name + ".tmp." + std::to_string(getpid()) + "." +
-                                std::to_string(counter.fetch_add(1));
+  const std::string temporary = dir + kTemporaryPrefix + std::to_string(getpid()) + "." +
+                                std::to_string(counter.fetch_add(1)) + "." + name;
   if (temporary.size() >= kPathBytes) throw Error(path + ": path too long");
   for (Slot& slot : slots) {
     int expected = kFree;
@@ -48,6 +48,24 @@ std::string UniqueTemporaryPath(const std::string& path) {
     return temporary;
   }
   throw Error(path + ": more than " + std::to_string(kSlots) + " temporary files at once");
+}
+
+long TemporaryOwner(const std::string& name) {
+  const std::string prefix = kTemporaryPrefix;
+  if (name.compare(0, prefix.size(), prefix) != 0) return 0;
+  // <pid>.<n>.<name>: digits (no sign, at most 9), a dot, digits, a dot, a name
+  size_t at = prefix.size();
+  auto digits = [&name, &at]() {
+    const size_t start = at;
+    while (at < name.size() && name[at] >= '0' && name[at] <= '9') ++at;
+    const size_t n = at - start;
+    return n > 0 && n <= 9 && at < name.size() && name[at++] == '.';
+  };
+  const size_t pid_start = at;
+  if (!digits()) return 0;
+  const long pid = std::stol(name.substr(pid_start, at - 1 - pid_start));
+  if (!digits() || at >= name.size()) return 0;
+  return pid;
 }
 
 void CheckReplaceable(const std::string& path) {

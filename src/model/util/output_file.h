@@ -8,10 +8,17 @@
 
 namespace hbal {
 
-// a unique temporary beside `path` ("<dir>/.<name>.tmp.<pid>.<n>"), registered so that a
+// hbal's temporaries are ".hbal-tmp.<pid>.<n>.<name>" (kTemporaryPrefix, the writer's pid, a
+// counter, the file's name), and only these: a next run removes those of dead processes
+// (study/output_folder.h), and a user's file of another name is never taken for one
+inline constexpr const char* kTemporaryPrefix = ".hbal-tmp.";
+
+// a unique temporary beside `path` ("<dir>/.hbal-tmp.<pid>.<n>.<name>"), registered so that a
 // signal handler can remove it; ReleaseTemporary forgets it once renamed or removed. throws
 // Error naming path when it has no file name, is too long or too many are registered at once
 std::string UniqueTemporaryPath(const std::string& path);
+// the pid in a temporary's file name of that form, 0 for any other name
+long TemporaryOwner(const std::string& name);
 
 // throws Error naming path when it exists and is no regular file (a device, a FIFO, a symbolic
 // link, a folder): a file written through a temporary replaces only a regular file, never a

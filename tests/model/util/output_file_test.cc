@@ -59,15 +59,18 @@ TEST_F(OutputFileTest, TemporaryIsHiddenBesideThePathNamedByPidAndUnique) {
   const std::string a = UniqueTemporaryPath(path);
   const std::string b = UniqueTemporaryPath(path);
   EXPECT_EQ(RegisteredTemporaries(), registered_ + 2);
-  const std::string prefix = dir_ + "/.video.mp4.tmp." + std::to_string(getpid()) + ".";
+  const std::string prefix = dir_ + "/.hbal-tmp." + std::to_string(getpid()) + ".";
   EXPECT_EQ(a.rfind(prefix, 0), 0u) << a;
   EXPECT_EQ(b.rfind(prefix, 0), 0u) << b;
+  EXPECT_EQ(a.substr(a.size() - 10), ".video.mp4") << a;
   EXPECT_NE(a, b);
+  // its own name gives the pid back
+  EXPECT_EQ(TemporaryOwner(a.substr(dir_.size() + 1)), getpid());
   ReleaseTemporary(a);
   ReleaseTemporary(b);
   // a bare name stays in the working directory
   const std::string bare = UniqueTemporaryPath("x.png");
-  EXPECT_EQ(bare.rfind(".x.png.tmp.", 0), 0u) << bare;
+  EXPECT_EQ(bare.rfind(".hbal-tmp.", 0), 0u) << bare;
   ReleaseTemporary(bare);
   EXPECT_THROW(UniqueTemporaryPath(dir_ + "/"), Error);
 }
@@ -112,6 +115,18 @@ TEST_F(OutputFileTest, RenameOntoAFolderThrowsAndRemovesTheTemporary) {
   fs::create_directories(dir_ + "/sub/inner");
   EXPECT_THROW(WriteFileAtomically(dir_ + "/sub", "x"), Error);
   EXPECT_EQ(Names(dir_), std::vector<std::string>{"sub"});
+}
+
+TEST_F(OutputFileTest, TemporaryOwnerReadsOnlyHbalsOwnForm) {
+  EXPECT_EQ(TemporaryOwner(".hbal-tmp.123.4.video.mp4"), 123);
+  EXPECT_EQ(TemporaryOwner(".hbal-tmp.123.0.q.png"), 123);  // the plot scripts'
+  // lookalikes of a user's (issue 34, item 6), the old form, a pid without a name after it
+  for (const char* name : {".backup.tmp.999999", ".vimrc.tmp.4000000.1", ".holiday.tmp.123456",
+                           ".video.mp4.tmp.123.4", ".hbal-tmp.123.4", ".hbal-tmp.123.4.",
+                           ".hbal-tmp.-1.4.x", ".hbal-tmp.1234567890.4.x", "hbal-tmp.1.2.x",
+                           ".hbal-tmp.12a.4.x", ".hbal-tmp..4.x"}) {
+    EXPECT_EQ(TemporaryOwner(name), 0) << name;
+  }
 }
 
 // issue 34, item 3: `-o /dev/full`, a FIFO or a link as the output was replaced by a file
