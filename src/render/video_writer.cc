@@ -13,6 +13,7 @@
 
 #include "model/util/error.h"
 #include "model/util/output_file.h"
+#include "render/mp4_check.h"
 
 namespace hbal {
 namespace {
@@ -44,13 +45,18 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   const size_t slash = path.rfind('/');
   const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash + 1);
   if (!std::filesystem::is_directory(folder)) throw Error(path + ": no such folder");
+  CheckReplaceable(path);
   tmp_path_ = UniqueTemporaryPath(path);
   try {
     log_path_ = UniqueTemporaryPath(path + ".log");
     char rate[32];
     std::snprintf(rate, sizeof(rate), "%.6g", fps);
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
-    // the temporary's name has no .mp4 ending: the format is given
+    // the temporary's name has no .mp4 ending: the format is given. ffmpeg reads an output
+    // name that starts with '-' as an option and one with "NAME:" as a protocol (tcp:, pipe:,
+    // concat:, ...): it gets "file:" and the absolute path, which names the file protocol
+    // itself and starts with '/' after it, so no folder name can be read as either
+    const std::string output = "file:" + std::filesystem::absolute(tmp_path_).string();
     // x264's ultrafast preset at its default quality (crf 23): ffmpeg's cpu for a run's 90
     // frames 0.58 s with veryfast (itself 40 % of medium's), 0.31 s with ultrafast; the file
     // 161 -> 641 kB (no cabac, b-frames or deblocking; docs/speed.md). one encoder thread: it
@@ -58,7 +64,7 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
     const std::vector<std::string> argv = {
         "ffmpeg", "-y", "-loglevel", "error", "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", size,
         "-r", rate, "-i", "pipe:0", "-c:v", "libx264", "-preset", "ultrafast", "-threads", "1",
-        "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", tmp_path_};
+        "-pix_fmt", "yuv420p", "-movflags", "+faststart", "-f", "mp4", output};
     SubprocessOptions options;
     options.stdin_pipe = true;
     options.stdout_file = log_path_;
@@ -115,6 +121,17 @@ void VideoWriter::Finish() {
   if (!ffmpeg_) throw Error(path_ + ": video already finished");
   std::string reason = Close();
   if (reason.empty() && frames_ == 0) reason = "no frames were added";
+  // a full disk can leave ffmpeg's faststart pass with a file cut short, and exit 0
+  if (reason.empty()) {
+    const std::string problem = Mp4Problem(tmp_path_);
+    if (!problem.empty()) reason = "ffmpeg wrote no whole video (" + problem + ")";
+  }
+  try {
+    if (reason.empty()) CheckReplaceable(path_);  // a device or a link meanwhile
+  } catch (const Error&) {
+    DropTemporaries();
+    throw;
+  }
   if (reason.empty() && std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {
     reason = std::string("cannot rename the temporary video (") + std::strerror(errno) + ")";
   }

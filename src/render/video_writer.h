@@ -11,10 +11,12 @@
 namespace hbal {
 
 // ffmpeg (started with an argument vector, no shell) writes a unique temporary beside path
-// (UniqueTemporaryPath) with libx264 (veryfast, yuv420p, faststart), renamed to path at Finish,
-// so path is never a half-written video. yuv420p needs an even width and height: the
-// constructor throws Error for odd sizes (render at an even size, e.g. 640x480). without
-// Finish, the destructor stops ffmpeg and removes the temporary. ffmpeg's stderr goes to a registered temporary beside
+// (UniqueTemporaryPath, given as "file:" and its absolute path: never an option or another
+// protocol) with libx264 (ultrafast, yuv420p, faststart), renamed to path at Finish once it
+// is a whole mp4 (render/mp4_check.h), so path is never a half-written video, and only over a
+// regular file or a new name. yuv420p needs an even width and height: the constructor throws
+// Error for odd sizes (render at an even size, e.g. 640x480). without Finish, the destructor
+// stops ffmpeg and removes the temporary. ffmpeg's stderr goes to a registered temporary beside
 // path, never /tmp, whose last line ends up in the error message.
 class VideoWriter {
  public:

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # runs that are safe (issue 16, items 3 and 4): an output path a shell would mangle, one run per
 # folder (a lock), no stale files from the previous run (the manifest), and SIGINT / SIGTERM
-# leaving no temporary behind, here or in /tmp. and runs that cannot be tricked (issue 34): a
-# manifest.json hbal did not write, files that look like temporaries.
+# leaving no temporary behind, here or in /tmp. and runs that cannot be tricked (issue 34): an
+# output path ffmpeg would read as an option or a protocol, a manifest.json hbal did not write,
+# files that look like temporaries.
 set -u
 hbal=$1
 repo=$2
@@ -129,6 +130,22 @@ check "signals: nothing left in /tmp" test "$(tmp_litter)" = "$litter_before"
 code=$?
 check "signals: the next run into the folder runs ($code)" test "$code" -eq "$(expected "$sig")"
 check "signals: and removes the interrupted run's snapshots" test ! -e "$sig/snapshots"
+# 5. ffmpeg's output (issue 34, item 4): a relative --out of "-dash" was read as an option, of
+# "tcp:127.0.0.1:9999" as a protocol (ffmpeg opened a connection), so were pipe:1, file:x,
+# http:x and concat:a. each is a folder of the working directory with its whole video
+mkdir "$tmp/names"
+for name in -dash pipe:1 tcp:127.0.0.1:9 file:x http:x concat:a; do
+  (cd "$tmp/names" && "$hbal" run "$scenario" --set duration=0.3 "${small[@]}" --no-plots \
+     --out "$name") > "$tmp/names.log" 2>&1
+  code=$?
+  check "--out $name: exit status $code is the scenario's" \
+    test "$code" -eq "$(expected "$tmp/names/$name")"
+  frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries \
+    stream=nb_read_frames -of csv=p=0 "$tmp/names/$name/video.mp4" 2>&1)
+  check "--out $name: its video.mp4 decodes, 9 frames ($frames)" test "$frames" = 9
+done
+check "--out names: no temporary left" test -z "$(temporaries "$tmp/names")"
+
 # 6. a manifest.json hbal did not write (issue 34, item 5): its files were deleted. now the run
 # refuses the folder with one line and nothing in it changes
 web=$tmp/web

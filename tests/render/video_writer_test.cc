@@ -134,6 +134,85 @@ TEST_F(VideoWriterTest, FfmpegFailureGivesOneLineNamingThePathStatusAndLastError
   std::filesystem::remove_all(bin);
 }
 
+// an ffmpeg first on PATH: `script` as its body, after a line that reads every frame. returns
+// the old PATH
+std::string FakeFfmpeg(const std::string& bin, const std::string& script) {
+  std::filesystem::create_directories(bin);
+  std::ofstream(bin + "/ffmpeg") << "#!/bin/sh\ncat > /dev/null\nfor last; do :; done\n" << script;
+  std::filesystem::permissions(bin + "/ffmpeg", std::filesystem::perms::owner_all);
+  const std::string old_path = std::getenv("PATH");
+  setenv("PATH", (bin + ":" + old_path).c_str(), 1);
+  return old_path;
+}
+
+// issue 34, item 8: on a full disk ffmpeg exited 0 after its faststart pass, and a video of
+// 4096 bytes without its moov box was renamed into place
+TEST_F(VideoWriterTest, AVideoCutShortIsAnErrorThoughFfmpegExits0) {
+  {
+    VideoWriter whole(path_, 64, 48, 10);
+    for (int i = 0; i < 5; ++i) whole.AddFrame(Frame(64, 48, i));
+    whole.Finish();
+  }
+  const std::string cut = dir_ + "/cut.mp4";
+  std::filesystem::copy_file(path_, cut);
+  std::filesystem::resize_file(cut, std::filesystem::file_size(cut) / 2);
+  // its first half to the output it was given ("file:/..."), exit 0
+  const std::string old_path = FakeFfmpeg(dir_ + "/bin", "cat '" + cut + "' > \"${last#file:}\"\n");
+  const std::string path = dir_ + "/video.mp4";
+  try {
+    VideoWriter video(path, 64, 48, 10);
+    for (int i = 0; i < 3; ++i) video.AddFrame(Frame(64, 48, i));
+    video.Finish();
+    ADD_FAILURE() << "a video cut short was taken";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": ffmpeg wrote no whole video (", 0), 0u)
+        << e.what();
+  }
+  setenv("PATH", old_path.c_str(), 1);
+  EXPECT_FALSE(Exists(path));
+  std::filesystem::remove_all(dir_ + "/bin");
+}
+
+// issue 34, item 4: a folder "-dash" was read as an option, "tcp:127.0.0.1:9999" as a
+// protocol (ffmpeg opened a connection)
+TEST_F(VideoWriterTest, NoFolderNameIsReadAsAnOptionOrAProtocol) {
+  char cwd[4096];
+  ASSERT_NE(getcwd(cwd, sizeof(cwd)), nullptr);
+  ASSERT_EQ(chdir(dir_.c_str()), 0);
+  // the output argument ffmpeg gets: file: and the absolute path of the temporary
+  const std::string args = dir_ + "/args";
+  const std::string old_path =
+      FakeFfmpeg(dir_ + "/bin", "echo \"$last\" > '" + args + "'\nexit 3\n");
+  std::filesystem::create_directories("-x");
+  EXPECT_THROW(
+      {
+        VideoWriter video("-x/clip.mp4", 64, 48, 10);
+        video.Finish();
+      },
+      Error);
+  setenv("PATH", old_path.c_str(), 1);
+  std::filesystem::remove_all(dir_ + "/bin");
+  std::ifstream in(args);
+  std::string output;
+  std::getline(in, output);
+  const std::string want = "file:" + dir_ + "/-x/.hbal-tmp." + std::to_string(getpid()) + ".";
+  EXPECT_EQ(output.rfind(want, 0), 0u) << output;
+  EXPECT_EQ(output.substr(output.size() - 9), ".clip.mp4") << output;
+  std::filesystem::remove(args);
+  // and the real ffmpeg writes each of these folders' video, relative to the working folder
+  const std::vector<std::string> folders = {"-dash", "pipe:1", "tcp:127.0.0.1:9999", "file:x",
+                                            "http:x", "concat:a"};
+  for (const std::string& folder : folders) {
+    std::filesystem::create_directories(folder);
+    VideoWriter video(folder + "/clip.mp4", 64, 48, 10);
+    for (int i = 0; i < 3; ++i) video.AddFrame(Frame(64, 48, i));
+    EXPECT_NO_THROW(video.Finish()) << folder;
+    EXPECT_TRUE(Exists(folder + "/clip.mp4")) << folder;
+    EXPECT_EQ(Hidden(folder), std::vector<std::string>{}) << folder;
+  }
+  ASSERT_EQ(chdir(cwd), 0);
+}
+
 TEST_F(VideoWriterTest, MissingFolderGivesOneLineNamingThePath) {
   const std::string path = dir_ + "/missing/clip.mp4";
   try {
