@@ -29,8 +29,18 @@ void AddToolsDirOption(CLI::App& app) {
   for (CLI::App* command : app.get_subcommands({})) {
     const std::string& name = command->get_name();
     if (name != "run" && name != "check" && name != "modes") continue;
+    // a folder without the scripts is an error now, not a warning after the run
     command->add_option_function<std::string>(
-        "--tools-dir", [](const std::string& dir) { SetToolsDir(dir); },
+        "--tools-dir",
+        [](const std::string& dir) {
+          if (dir.empty()) throw Error("--tools-dir is empty: name the folder of the plot scripts");
+          SetToolsDir(dir);
+          try {
+            ToolScript("plot_run.py");
+          } catch (const Error&) {
+            throw Error("--tools-dir " + dir + ": no plot_run.py there (the folder of tools/*.py)");
+          }
+        },
         "folder of the plot scripts (default: HBAL_TOOLS_DIR, else tools/ beside the binary, "
         "../share/humanoid-balance/tools, ../tools)");
   }

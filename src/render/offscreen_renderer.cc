@@ -71,7 +71,7 @@ SceneBuilder::SceneBuilder(const mjModel* m, const std::string& camera) : model_
     if (id < 0) {
       std::vector<std::string> valid = OffscreenRenderer::CameraNames(m);
       valid.push_back("free");
-      throw Error("renderer: unknown camera '" + camera + "'; valid: " + JoinNames(valid));
+      throw Error("unknown camera '" + camera + "'; cameras: " + JoinNames(valid));
     }
     cam_.type = mjCAMERA_FIXED;
     cam_.fixedcamid = id;

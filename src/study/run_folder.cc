@@ -73,27 +73,26 @@ std::vector<std::string> FixedFiles(const RunRequest& request, const Scenario& s
   return files;
 }
 
-// tools/plot_run.py OUT, its output appended to log; a warning on failure
-void Plot(const std::string& out, const std::string& log) {
-  std::string reason;
+// tools/plot_run.py OUT (absolute: nothing a script could read as an option), its output
+// appended to log; "" or why it failed, with the script's last line (a full disk, say)
+std::string Plot(const std::string& out, const std::string& log) {
   try {
     SubprocessOptions options;
     options.stdout_file = log;
     options.stderr_file = log;
-    const ExitStatus status = Subprocess(PythonCommand("plot_run.py", {out}), options).Wait();
-    if (!status.ok()) reason = "tools/plot_run.py " + status.Describe();
+    const std::string folder = std::filesystem::absolute(out).string();
+    const ExitStatus status = Subprocess(PythonCommand("plot_run.py", {folder}), options).Wait();
+    if (status.ok()) return "";
+    const std::string last = LastLine(log);
+    return "tools/plot_run.py " + status.Describe() + (last.empty() ? "" : ": " + last);
   } catch (const Error& e) {
-    reason = e.what();
-  }
-  if (!reason.empty()) {
-    std::fprintf(stderr, "hbal: warning: plots failed (%s), see %s/plot.log\n", reason.c_str(),
-                 out.c_str());
+    return e.what();
   }
 }
 
-// models.png for a run of several controllers, titled "P1: NAME" ...; a warning on failure
-void PlotModels(const Scenario& scenario, const RunResult& result, const std::string& out,
-                const std::string& log) {
+// models.png for a run of several controllers, titled "P1: NAME" ...; "" or why it failed
+std::string PlotModels(const Scenario& scenario, const RunResult& result, const std::string& out,
+                       const std::string& log) {
   std::vector<std::string> titles;
   for (size_t i = 0; i < result.models.size() && i < scenario.controllers.size(); ++i) {
     titles.push_back("P" + std::to_string(i + 1) + ": " + scenario.controllers[i].name);
@@ -101,9 +100,9 @@ void PlotModels(const Scenario& scenario, const RunResult& result, const std::st
   try {
     RenderModelsFigure(LoadScenarioRobot(scenario).robot, result.models, titles,
                        out + "/models.png", log);
+    return "";
   } catch (const Error& e) {
-    std::fprintf(stderr, "hbal: warning: models.png failed: %s, see %s/plot.log\n", e.what(),
-                 out.c_str());
+    return e.what();
   }
 }
 
@@ -114,14 +113,16 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   RunOutcome outcome;
   outcome.name = scenario.name;
   outcome.expect = scenario.expect;
+  // what can fail before the run, before its folder is made: the plot script found, and the
+  // robot the recorder renders from (its own model: the run's lives inside RunScenario)
+  if (request.plots) ToolScript("plot_run.py");
+  std::unique_ptr<Robot> render_robot;
+  if (request.render) render_robot = std::make_unique<Robot>(LoadScenarioRobot(scenario).robot);
   // locked for this run's life; the previous run's files removed
   OutputFolder folder(request.out.empty()
                           ? request.out_root + "/" + scenario.name + request.out_suffix
                           : request.out);
   outcome.out = folder.path();
-  folder.List(FixedFiles(request, scenario, folder));
-  // a generated robot is kept beside its run: hbal info, derive and a renderer can open it
-  if (!scenario.robot_xml.empty()) WriteFileAtomically(folder.File("robot.xml"), scenario.robot_xml);
 
   RunCallbacks callbacks;
   // a robot without a floor gets one (robot: {floor: auto}, the default): say so, when the run
@@ -132,33 +133,39 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
                   scenario.name.c_str(), scenario.robot.c_str());
     }
   };
-  // trajectory.csv streams to its temporary as the run goes: memory bounded in duration
-  std::unique_ptr<TrajectoryCsvWriter> trajectory;
-  callbacks.keep_trajectory = false;
-  if (request.trajectory) {
-    trajectory = std::make_unique<TrajectoryCsvWriter>(folder.File("trajectory.csv"));
-    callbacks.on_columns = [&](const std::vector<std::string>& c) { trajectory->Header(c); };
-    callbacks.on_row = [&](const std::vector<double>& row) { trajectory->Row(row); };
-  }
   Progress progress(scenario.name);
   if (request.progress) {
     callbacks.on_progress = [&](double time, double duration) { progress.Update(time, duration); };
   }
-  // the recorder renders from a model of its own: the run's model lives inside RunScenario
-  std::unique_ptr<Robot> render_robot;
+  std::unique_ptr<TrajectoryCsvWriter> trajectory;
   std::unique_ptr<ScenarioRecorder> recorder;
-  if (request.render) {
-    render_robot = std::make_unique<Robot>(LoadScenarioRobot(scenario).robot);
-    recorder = std::make_unique<ScenarioRecorder>(
-        render_robot->model(), scenario.render, outcome.out,
-        render_robot->model()->opt.timestep,
-        [&folder](const std::string& path) { folder.List({path}); });
-    callbacks.on_step = [&](double time, const mjModel* m, const mjData* d,
-                            const std::vector<PushArrow>& pushes) {
-      recorder->OnStep(time, m, d, pushes);
-    };
-  }
   try {
+    folder.List(FixedFiles(request, scenario, folder));
+    // a generated robot is kept beside its run: hbal info, derive and a renderer can open it
+    if (!scenario.robot_xml.empty()) {
+      WriteFileAtomically(folder.File("robot.xml"), scenario.robot_xml);
+    }
+    // trajectory.csv streams to its temporary as the run goes: memory bounded in duration
+    callbacks.keep_trajectory = false;
+    if (request.trajectory) {
+      trajectory = std::make_unique<TrajectoryCsvWriter>(folder.File("trajectory.csv"));
+      callbacks.on_columns = [&](const std::vector<std::string>& c) { trajectory->Header(c); };
+      callbacks.on_row = [&](const std::vector<double>& row) { trajectory->Row(row); };
+    }
+    if (render_robot) {
+      try {
+        recorder = std::make_unique<ScenarioRecorder>(
+            render_robot->model(), scenario.render, outcome.out,
+            render_robot->model()->opt.timestep,
+            [&folder](const std::string& path) { folder.List({path}); });
+      } catch (const Error& e) {
+        throw Error(scenario.path + ": render: " + e.what());  // an unknown camera, say
+      }
+      callbacks.on_step = [&](double time, const mjModel* m, const mjData* d,
+                              const std::vector<PushArrow>& pushes) {
+        recorder->OnStep(time, m, d, pushes);
+      };
+    }
     outcome.result = RunScenario(scenario, callbacks);
   } catch (const Error&) {
     // a scenario that could not start leaves nothing behind
@@ -178,10 +185,18 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   // a picture: with the plots, or with hbal check --render; the scripts' output in plot.log
   const bool models = DrawsModels(request, scenario) && outcome.result.models.size() > 1;
   if (request.plots || models) {
+    // a plot that fails (a full disk, a broken script) fails the run: its folder lacks it
     AtomicFile log(folder.File("plot.log"));
-    if (request.plots) Plot(outcome.out, log.temporary());
-    if (models) PlotModels(scenario, outcome.result, outcome.out, log.temporary());
+    std::string failed;
+    if (request.plots) failed = Plot(outcome.out, log.temporary());
+    if (failed.empty() && models) {
+      failed = PlotModels(scenario, outcome.result, outcome.out, log.temporary());
+    }
     log.Commit();
+    if (!failed.empty()) {
+      folder.Finish();
+      throw Error(outcome.out + ": plots failed: " + failed + " (see plot.log)");
+    }
   }
   folder.Finish();
   return outcome;

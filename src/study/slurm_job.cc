@@ -19,10 +19,7 @@ std::string ShellQuote(const std::string& text) {
 
 }  // namespace
 
-std::string WriteJobScript(const StudyRequest& request, const Study& study, int count,
-                           const std::string& out, const std::string& self, int* tasks) {
-  const int chunk = request.chunk > 0 ? request.chunk : study.slurm.chunk;
-  *tasks = (count + chunk - 1) / chunk;
+void CheckSlurmOptions(const StudyRequest& request, const Study& study) {
   const std::string partition =
       !request.partition.empty() ? request.partition : study.slurm.partition;
   const std::string time = !request.time.empty() ? request.time : study.slurm.time;
@@ -31,6 +28,16 @@ std::string WriteJobScript(const StudyRequest& request, const Study& study, int 
       throw Error("study: slurm partition and time may hold only letters, digits, ':', '-', '_'");
     }
   }
+}
+
+std::string WriteJobScript(const StudyRequest& request, const Study& study, int count,
+                           const std::string& out, const std::string& self, int* tasks) {
+  CheckSlurmOptions(request, study);
+  const int chunk = request.chunk > 0 ? request.chunk : study.slurm.chunk;
+  *tasks = (count + chunk - 1) / chunk;
+  const std::string partition =
+      !request.partition.empty() ? request.partition : study.slurm.partition;
+  const std::string time = !request.time.empty() ? request.time : study.slurm.time;
   std::filesystem::create_directories(out + "/slurm");
   std::string script = "#!/bin/bash\n";
   script += "#SBATCH --job-name=hbal-" + study.name + "\n";

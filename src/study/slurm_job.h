@@ -9,6 +9,10 @@
 
 namespace hbal {
 
+// throws Error for a partition or time that is not plain (letters, digits, ':', '-', '_'):
+// checked before the study's folder is made
+void CheckSlurmOptions(const StudyRequest& request, const Study& study);
+
 // OUT/slurm/job.sh: array task k runs points [k chunk, (k + 1) chunk) with the program at
 // `self`; the number of tasks to *tasks. throws Error for a partition or time that is not plain
 std::string WriteJobScript(const StudyRequest& request, const Study& study, int count,

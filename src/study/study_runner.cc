@@ -93,6 +93,7 @@ StudyOutcome RunStudy(const StudyRequest& request) {
   // checked before anything is written
   const auto [first, last] = request.points.empty() ? std::pair{0, outcome.count}
                                                     : ParseRange(request.points, outcome.count);
+  if (request.slurm) CheckSlurmOptions(request, study);
   std::filesystem::create_directories(out);
   if (!request.points.empty()) {
     // a chunk (a child, a slurm task): in this process, one after another

@@ -383,6 +383,34 @@ fi
 mkdir -p "$in/mfolder/manifest.json"
 expect_error "manifest.json is a folder" "mfolder/manifest.json: is a folder, not a file; give another output folder" \
   "$hbal" run "$in/base.yaml" --no-render --no-plots --out "$in/mfolder"
+# 9. a rendered run with a bad robot or camera left a new folder holding manifest.json
+printf '<mujoco>\n  <include file="loop.xml"/>\n</mujoco>\n' > "$in/loop.xml"
+printf '<mujoco>\n  <worldbody>\n    <body name="a" pos="0 0 1">\n      <freejoint/>\n      <body name="b"><joint type="hinge"/></body>\n    </body>\n  </worldbody>\n</mujoco>\n' > "$in/massless.xml"
+sed 's|<freejoint[^>]*/>||' "$model" > "$in/nofree.xml"  # its keyframe then the wrong size
+: > "$in/empty.xml"
+echo "not xml" > "$in/text.xml"
+for robot in "nothere.xml:cannot open file: No such file or directory" \
+             "empty.xml:XML parse error 13" "folder:is a folder, not a file" \
+             "text.xml:XML parse error 8" "loop.xml:XML Error: File '$in/loop.xml' already included" \
+             "massless.xml:Error: mass and inertia of moving bodies must be larger than mjMINVAL" \
+             "nofree.xml:Error: key 0: invalid qpos size, expected length 32"; do
+  file=${robot%%:*}
+  variant "r_${file%.xml}" "s|robot: .*|robot: $in/$file|"
+  expect_error "rendered run, robot $file" "$in/$file: ${robot#*:}" \
+    "$hbal" run "$in/r_${file%.xml}.yaml" --no-plots --out "$work/out"
+done
+variant camera 's/render: {/render: {camera: top, /'
+expect_error "rendered run, unknown camera" "camera.yaml: render: unknown camera 'top'; cameras: side, front, free" \
+  "$hbal" run "$in/camera.yaml" --no-plots --out "$work/out"
+expect_error "study --slurm --dry-run, refused --time" "slurm partition and time may hold only" \
+  study "$in/study.yaml" --slurm --dry-run --time '1:00;rm'
+expect_error "study --slurm --dry-run, refused --partition" "slurm partition and time may hold only" \
+  study "$in/study.yaml" --slurm --dry-run --partition 'a b'
+# 12. --tools-dir or HBAL_TOOLS_DIR without the scripts: a warning after the run, exit 0
+expect_error "--tools-dir that is none" "--tools-dir $tmp/nothere: no plot_run.py there" \
+  "$hbal" run "$in/base.yaml" --tools-dir "$tmp/nothere" --out "$work/out"
+expect_error "HBAL_TOOLS_DIR that is none" "$tmp/nothere/plot_run.py: no such plot script" \
+  env HBAL_TOOLS_DIR="$tmp/nothere" "$hbal" run "$in/base.yaml" --no-render --out "$work/out"
 
 echo "$cases cases"
 if [ "$cases" -lt 40 ]; then echo "FAIL only $cases cases"; fail=1; fi

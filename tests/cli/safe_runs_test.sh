@@ -3,7 +3,7 @@
 # folder (a lock), no stale files from the previous run (the manifest), and SIGINT / SIGTERM
 # leaving no temporary behind, here or in /tmp. and runs that cannot be tricked (issue 34): an
 # output path ffmpeg would read as an option or a protocol, a manifest.json hbal did not write,
-# files that look like temporaries.
+# files that look like temporaries, a full disk.
 set -u
 hbal=$1
 repo=$2
@@ -198,4 +198,33 @@ done
 left=$(ls -A "$look" "$look/snapshots" | grep hbal-tmp | xargs)
 check "lookalikes: the killed run's temporaries are gone ($left)" test -z "$left"
 
+# 8. a full disk (issue 34, item 8): ffmpeg exited 0 after its faststart pass and a video cut
+# short (4096 bytes, no moov box) was renamed into place; a plot failing was a warning and exit
+# 0 with plots missing. a rendered 0.3 s run into a tmpfs of each size here, from too small for
+# the first snapshot to ample, each in a mount namespace of its own (root; else skipped with a
+# line): exit 0 with every file or 1 with one line, and whatever is there whole
+# (tests/cli/whole_run.py). the sizes are many because the run's writes race (video, snapshots,
+# trajectory): where one fills the disk varies by a few kB from run to run
+disk=$tmp/disk
+mkdir "$disk"
+if unshare -m sh -c "mount -t tmpfs -o size=64k tmpfs '$disk'" 2>/dev/null; then
+  failed=0
+  for size in 360 400 $(seq 440 8 600) 640 720 4096; do
+    unshare -m sh -c 'mount -t tmpfs -o size="$1k" tmpfs "$2" || exit 99
+      "$3" run "$4" --set duration=0.3 --set render.snapshot_every=0.1 --set render.width=160 \
+        --set render.height=120 --out "$2/out" > /dev/null 2> "$5/err"
+      code=$?
+      echo $code > "$5/code"
+      /usr/bin/python3 "$6" "$2/out" $code "$5/err" 9 300 > "$5/problems"' \
+      _ "$size" "$disk" "$hbal" "$scenario" "$tmp" "$repo/tests/cli/whole_run.py"
+    code=$(cat "$tmp/code")
+    [ -s "$tmp/err" ] && failed=$((failed + 1))
+    check "full disk of $size kB: exit $code $(head -c 160 "$tmp/err") ($(xargs < "$tmp/problems"))" \
+      test ! -s "$tmp/problems"
+  done
+  check "full disk: some sizes were too small ($failed), the largest was not ($(cat "$tmp/err"))" \
+    test "$failed" -ge 3 -a ! -s "$tmp/err"
+else
+  echo "skip full disk: no tmpfs mount in a mount namespace of our own here (needs root)"
+fi
 exit $fail
