@@ -146,7 +146,8 @@ struct SpawnSetup {
     if (fds.err_is_out) posix_spawn_file_actions_adddup2(&actions, 1, 2);
     if (fds.err >= 0) posix_spawn_file_actions_adddup2(&actions, fds.err, 2);
     // the child starts with our mask from before the spawn and default handlers for the
-    // signals we handle or block
+    // signals we handle or block (SIGHUP as it was: handled, exec resets it; ignored under
+    // nohup, it stays ignored)
     sigset_t defaults;
     sigemptyset(&defaults);
     for (int s : {SIGINT, SIGTERM, SIGPIPE}) sigaddset(&defaults, s);
@@ -160,7 +161,8 @@ struct SpawnSetup {
   }
 };
 
-// SIGINT and SIGTERM blocked while it lives: a child is registered before a handler can run
+// SIGINT, SIGTERM and SIGHUP blocked while it lives: a child is registered before a handler
+// can run
 class StopSignalsBlocked {
  public:
   StopSignalsBlocked() {
@@ -168,6 +170,7 @@ class StopSignalsBlocked {
     sigemptyset(&block);
     sigaddset(&block, SIGINT);
     sigaddset(&block, SIGTERM);
+    sigaddset(&block, SIGHUP);
     pthread_sigmask(SIG_BLOCK, &block, &old_);
   }
   ~StopSignalsBlocked() { pthread_sigmask(SIG_SETMASK, &old_, nullptr); }

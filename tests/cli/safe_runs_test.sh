@@ -3,7 +3,7 @@
 # folder (a lock), no stale files from the previous run (the manifest), and SIGINT / SIGTERM
 # leaving no temporary behind, here or in /tmp. and runs that cannot be tricked (issue 34): an
 # output path ffmpeg would read as an option or a protocol, a manifest.json hbal did not write,
-# files that look like temporaries, a full disk.
+# files that look like temporaries, a full disk, SIGHUP.
 set -u
 hbal=$1
 repo=$2
@@ -99,14 +99,16 @@ check "stale: the user's files survive" \
   test "$(cat "$stale/notes.txt" "$stale/snapshots/mine.txt" | xargs)" = "mine mine"
 check "stale: no temporary left" test -z "$(temporaries "$stale")"
 
-# 4. signals: SIGINT and SIGTERM at 1 s into a rendered run: 130 and 143, no temporary left in
-# the folder or in /tmp, no child left running, and the folder takes the next run
+# 4. signals: SIGINT, SIGTERM and SIGHUP (issue 34, item 10: exit 129 and a temporary left) at
+# 1 s into a rendered run: 130, 143 and 129, no temporary left in the folder or in /tmp, no
+# child left running, and the folder takes the next run. HUP at its default (env): under a
+# nohup'ed test hbal rightly ignores it
 sig=$tmp/signal
 litter_before=$(tmp_litter)
-for signal in INT:130 TERM:143; do
+for signal in INT:130 TERM:143 HUP:129; do
   name=${signal%:*}
   want=${signal#*:}
-  "$hbal" run "$scenario" --out "$sig" > "$tmp/sig_$name.log" 2>&1 &
+  env --default-signal=HUP "$hbal" run "$scenario" --out "$sig" > "$tmp/sig_$name.log" 2>&1 &
   pid=$!
   sleep 1
   # and until it renders: a snapshot written and ffmpeg's temporary video open, so the
@@ -130,6 +132,17 @@ check "signals: nothing left in /tmp" test "$(tmp_litter)" = "$litter_before"
 code=$?
 check "signals: the next run into the folder runs ($code)" test "$code" -eq "$(expected "$sig")"
 check "signals: and removes the interrupted run's snapshots" test ! -e "$sig/snapshots"
+# under nohup (SIGHUP ignored) a hangup does not end the run
+env --ignore-signal=HUP "$hbal" run "$scenario" --set duration=1 --no-render --no-plots \
+  --out "$tmp/nohup" > "$tmp/nohup.log" 2>&1 &
+pid=$!
+for _ in $(seq 600); do [ -e "$tmp/nohup/manifest.json" ] && break; sleep 0.05; done
+kill -HUP $pid
+wait $pid
+code=$?
+check "SIGHUP under nohup: the run completes with its scenario's status ($code)" \
+  test "$code" -eq "$(expected "$tmp/nohup")" -a -s "$tmp/nohup/trajectory.csv"
+
 # 5. ffmpeg's output (issue 34, item 4): a relative --out of "-dash" was read as an option, of
 # "tcp:127.0.0.1:9999" as a protocol (ffmpeg opened a connection), so were pipe:1, file:x,
 # http:x and concat:a. each is a folder of the working directory with its whole video
