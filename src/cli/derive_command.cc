@@ -31,6 +31,7 @@ struct DeriveArgs {
   bool largest = false;
   int samples = 0;
   bool samples_given = false;  // else DefaultSamples(order)
+  bool pose_given = false;     // --pose or --qpos-file, else the model's qpos0 (said so)
   double magnitude = SamplingOptions().magnitude;
   std::string seed = std::to_string(SamplingOptions().seed);  // checked by ParseSeed
   std::string output;
@@ -64,6 +65,7 @@ void RunDerive(const DeriveArgs& args) {
   CheckEqualityConstraints(robot.model(), robot.path());
   DeriveOptions options;
   options.contacts = SplitNames(args.contacts);
+  if (!args.pose_given) std::printf("pose default: the model's qpos0 (no --pose or --qpos-file)\n");
   Eigen::VectorXd qpos0 = ResolvePoseOptions(robot, args.pose, options.contacts);
   CheckPoseContacts(robot, qpos0, robot.BodyIds(options.contacts), args.pose);
   options.order = args.order;
@@ -104,8 +106,9 @@ void AddDeriveCommand(CLI::App& app) {
   derive->add_option("--floor", args->floor,
                      "auto: add a floor when the model has none (default); none: never")
       ->check(CLI::IsMember({"auto", "none"}));
-  derive->callback([args, samples] {
+  derive->callback([args, samples, derive] {
     args->samples_given = samples->count() > 0;
+    args->pose_given = derive->count("--pose") + derive->count("--qpos-file") > 0;
     RunDerive(*args);
   });
 }

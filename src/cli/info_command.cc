@@ -35,6 +35,9 @@ void RunInfo(const InfoOptions& options) {
     if (options.pose.HasIkTarget() || options.pose.IsStand()) {
       throw Error("info: a pose ik target needs --contacts, the bodies it keeps fixed");
     }
+    // the pose is read, printed and saved with the contacts only: never ignored silently
+    if (!options.pose.qpos_file.empty()) throw Error("info: --qpos-file needs --contacts");
+    if (!options.save_pose.empty()) throw Error("info: --save-pose needs --contacts");
   }
   if (options.floor != "auto" && options.floor != "none") {
     throw Error("info: --floor must be auto or none, not '" + options.floor + "'");

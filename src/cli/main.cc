@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   hbal::AddLimitCommand(app, &exit_code);
   hbal::AddStudyCommand(app, &exit_code);
   hbal::AddToolsDirOption(app);  // run, check and modes draw with tools/*.py
+  hbal::CheckSetOptions(app);
   hbal::InstallSignalHandlers();  // INT, TERM, HUP: children stopped, temporaries removed
   try {
     app.parse(argc, argv);

@@ -25,6 +25,20 @@ void RequireNonEmpty(const std::string& command, const CLI::Option& option,
   }
 }
 
+void CheckSetOptions(CLI::App& app) {
+  for (CLI::App* command : app.get_subcommands({})) {
+    CLI::Option* set = command->get_option_no_throw("--set");
+    if (set == nullptr) continue;
+    // `--set --out X` took --out as the value and then called X unexpected
+    set->check(CLI::Validator(
+        [](const std::string& value) -> std::string {
+          if (value.empty() || value[0] != '-') return "";  // the scenario's reader checks it
+          return "'" + value + "' is an option, not KEY=VALUE (give --set its KEY=VALUE)";
+        },
+        ""));
+  }
+}
+
 void AddToolsDirOption(CLI::App& app) {
   for (CLI::App* command : app.get_subcommands({})) {
     const std::string& name = command->get_name();

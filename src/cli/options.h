@@ -16,6 +16,10 @@ std::vector<std::string> SplitNames(const std::string& list);
 void RequireNonEmpty(const std::string& command, const CLI::Option& option,
                      const std::string& value);
 
+// every subcommand's --set refuses a value that is an option: `--set --out X` names the --set
+// at fault, not X
+void CheckSetOptions(CLI::App& app);
+
 // --tools-dir on the subcommands that draw figures (run, check, modes)
 void AddToolsDirOption(CLI::App& app);
 

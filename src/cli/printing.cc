@@ -51,7 +51,10 @@ void PrintOutcome(const RunOutcome& outcome) {
   for (size_t i = 0; i < r.push_bounds.size(); ++i) {
     const PushBound& bound = r.push_bounds[i];
     if (!bound.bound_force) continue;
-    std::printf("  push at %s: %.0f N, ankle-strategy bound %.1f N (%.2f of it)\n",
+    // %.4g past a billion newtons: a push of 1e308 N is not 309 digits
+    const bool huge = bound.force >= 1e9;
+    std::printf(huge ? "  push at %s: %.4g N, ankle-strategy bound %.1f N (%.4g of it)\n"
+                     : "  push at %s: %.0f N, ankle-strategy bound %.1f N (%.2f of it)\n",
                 bound.body.c_str(), bound.force, *bound.bound_force,
                 bound.force / *bound.bound_force);
   }

@@ -27,6 +27,9 @@ class Expectation : public Measurement {
   // reads its keys of the expect: map; a key it does not ask for is the map's error. a
   // scenario without expect: never reads: the defaults are the members'
   virtual void Read(MapReader& expect) = 0;
+  // throws Error (FILE:LINE) when what it read does not fit the scenario read around it (a
+  // window longer than the run); the loader calls it once the scenario is read
+  virtual void Check(const Scenario& /*scenario*/) const {}
   // its verdicts, none when the scenario does not ask
   virtual void Judge(const Scenario& scenario, const RunResult& result,
                      std::vector<ExpectationResult>* out) const = 0;

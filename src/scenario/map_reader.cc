@@ -1,6 +1,8 @@
 #include "scenario/map_reader.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 
 #include "model/util/error.h"
 
@@ -48,6 +50,15 @@ double MapReader::Number(const YAML::Node& value, const std::string& key) const 
   try {
     number = value.as<double>();
   } catch (const YAML::Exception&) {
+    // 1e400 is a number yaml-cpp cannot hold: say so, not that it is none
+    const std::string text = value.IsScalar() ? value.Scalar() : "";
+    char* end = nullptr;
+    errno = 0;
+    std::strtod(text.c_str(), &end);
+    if (!text.empty() && end == text.c_str() + text.size() && errno == ERANGE) {
+      Fail(value,
+           "'" + key + "' is out of range: " + text + " is past the largest double (1.8e308)");
+    }
     Fail(value, "'" + key + "' must be a number");
   }
   if (!std::isfinite(number)) {

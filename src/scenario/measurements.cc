@@ -9,6 +9,7 @@
 #include "model/robot.h"
 #include "model/support_polygon.h"
 #include "model/tip_bound.h"
+#include "model/util/error.h"
 
 namespace hbal {
 
@@ -127,7 +128,7 @@ CapturePoint MeasureCapturePoint(const mjModel* m, mjData* d,
 std::vector<PushBound> PushBounds(const Robot& robot, const Eigen::VectorXd& initial,
                                   const std::vector<int>& contact_bodies,
                                   const std::vector<PushSpec>& pushes,
-                                  const std::vector<int>& push_bodies) {
+                                  const std::vector<int>& push_bodies, const std::string& file) {
   const mjModel* m = robot.model();
   MjDataPtr scratch = robot.MakeData();
   SupportMargins margins = ComputeSupportMargins(m, scratch.get(), initial, contact_bodies);
@@ -138,13 +139,24 @@ std::vector<PushBound> PushBounds(const Robot& robot, const Eigen::VectorXd& ini
     bound.body = push.body;
     Eigen::Vector2d horizontal = push.force.head<2>();
     bound.force = horizontal.norm();
+    // past 1e154 N the squared norm overflows (issue 34: 1e308 N gave "the centre of mass is on
+    // the support polygon's edge"): the size by hypot, the direction scaled to its largest part
+    if (std::isinf(bound.force) && horizontal.allFinite()) {
+      bound.force = std::hypot(horizontal.x(), horizontal.y());
+      horizontal /= horizontal.cwiseAbs().maxCoeff();
+    }
     if (bound.force > 0 && margins.inside) {
       std::optional<Eigen::Vector3d> point;
       if (push.at_point) point = push.point;
-      TipBound tip = ComputeTipBound(m, scratch.get(), initial, contact_bodies, push_bodies[i],
-                                     point, horizontal, push.end - push.start);
-      bound.bound_force = tip.force;
-      bound.bound_impulse = tip.impulse;
+      try {
+        TipBound tip = ComputeTipBound(m, scratch.get(), initial, contact_bodies,
+                                       push_bodies[i], point, horizontal, push.end - push.start);
+        bound.bound_force = tip.force;
+        bound.bound_impulse = tip.impulse;
+      } catch (const Error& e) {
+        throw Error(file + ":" + std::to_string(push.line) + ": the push's ankle bound: " +
+                    e.what());
+      }
     }
     bounds.push_back(bound);
   }

@@ -83,10 +83,11 @@ struct PushBound {
   std::optional<double> bound_force;    // N
   std::optional<double> bound_impulse;  // N·s, instantaneous
 };
+// any finite force; an Error of the bound names `file` (the scenario) and the push's line
 std::vector<PushBound> PushBounds(const Robot& robot, const Eigen::VectorXd& initial,
                                   const std::vector<int>& contact_bodies,
                                   const std::vector<PushSpec>& pushes,
-                                  const std::vector<int>& push_bodies);
+                                  const std::vector<int>& push_bodies, const std::string& file);
 
 }  // namespace hbal
 

@@ -146,7 +146,8 @@ class PushBoundRecorder : public Recorder {
     const RunSetup& setup = start.setup;
     const Eigen::VectorXd initial = Eigen::Map<const Eigen::VectorXd>(start.d->qpos, start.m->nq);
     result->push_bounds = PushBounds(setup.robot, initial, setup.contact_sets[0],
-                                     start.scenario.pushes, setup.push_bodies);
+                                     start.scenario.pushes, setup.push_bodies,
+                                     start.scenario.path);
   }
 };
 

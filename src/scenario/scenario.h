@@ -40,6 +40,9 @@ inline int DefaultSamples(int order) {
 // at most this many: ample for any k (1000 took 0.4 s at k = 5 on the build machine); 2e9
 // would exhaust memory
 constexpr int kMaxSamples = 10000;
+// the largest order a scenario takes: its default samples within kMaxSamples (a robot's rank,
+// nv - 6 or less, bounds it far more)
+constexpr int kMaxOrder = (kMaxSamples - 2) / 2;
 
 struct ControllerSpec {
   std::string name = "balance";

@@ -179,6 +179,11 @@ ControllerSpec ReadController(const YAML::Node& node, const std::string& file) {
   if (spec.contacts.empty()) r.Fail(node, "'contacts' must name at least one body");
   r.ReadInt("order", &spec.order);
   if (spec.order < 1) r.Fail(r.Get("order"), "'order' must be at least 1");
+  // its default samples (2k + 2) would be past kMaxSamples; the robot's rank bounds it more
+  if (spec.order > kMaxOrder) {
+    r.Fail(r.Get("order"), "'order' must be at most " + std::to_string(kMaxOrder) + ", not " +
+                               std::to_string(spec.order));
+  }
   r.ReadString("method", &spec.method);
   if (spec.method != "sampled" && spec.method != "analytic") {
     r.Fail(r.Get("method"), "'method' must be sampled or analytic");
@@ -428,6 +433,7 @@ Scenario ReadScenario(const YAML::Node& root, const std::string& path) {
     r.Fail(r.Get("fall_height_fraction"), "'fall_height_fraction' must be below 1");
   }
   r.RejectUnknownKeys();
+  for (const auto& expectation : scenario.expect.all()) expectation->Check(scenario);
   return scenario;
 }
 

@@ -411,6 +411,23 @@ expect_error "--tools-dir that is none" "--tools-dir $tmp/nothere: no plot_run.p
   "$hbal" run "$in/base.yaml" --tools-dir "$tmp/nothere" --out "$work/out"
 expect_error "HBAL_TOOLS_DIR that is none" "$tmp/nothere/plot_run.py: no such plot script" \
   env HBAL_TOOLS_DIR="$tmp/nothere" "$hbal" run "$in/base.yaml" --no-render --out "$work/out"
+# 12. silent or unclear
+expect_error "info --qpos-file without --contacts" "info: --qpos-file needs --contacts" \
+  "$hbal" info "$model" --qpos-file "$in/short.json"
+expect_error "info --save-pose without --contacts" "info: --save-pose needs --contacts" \
+  "$hbal" info "$model" --save-pose "$work/pose.json"
+variant huge_order 's/order: 2/order: 1000000000/'
+expect_error "order 1e9" "huge_order.yaml:7: 'order' must be at most 4999, not 1000000000" \
+  run "$in/huge_order.yaml"
+variant big_duration 's/duration: 0.3/duration: 1e400/'
+expect_error "duration 1e400" "big_duration.yaml:3: 'duration' is out of range: 1e400 is past the largest double" \
+  run "$in/big_duration.yaml"
+cat "$in/base.yaml" > "$in/window.yaml"
+printf 'expect:\n  recovered: true\n  recovery: {window: 1}\n' >> "$in/window.yaml"
+expect_error "recovery.window longer than the run" "window.yaml:13: 'recovery.window' of 1 s is longer than the run (duration 0.3 s)" \
+  run "$in/window.yaml"
+expect_error "--set --out X" "run: --set: '--out' is an option, not KEY=VALUE" \
+  "$hbal" run "$in/base.yaml" --set --out "$work/out"
 
 echo "$cases cases"
 if [ "$cases" -lt 40 ]; then echo "FAIL only $cases cases"; fail=1; fi

@@ -48,4 +48,12 @@ err=$("$hbal" modes "$tmp/model.json" --render "$tmp/no/such/dir/modes.png" 2>&1
   echo "modes --render into a missing folder succeeded"; exit 1; }
 grep -q "no/such/dir" <<<"$err" || { echo "error does not name the path: $err"; exit 1; }
 [ -z "$(find "$tmp" -name '.hbal-tmp.*' -o -name '*.tmp*')" ] || { echo "temporary files left"; exit 1; }
+# issue 34, item 12: without --pose or --qpos-file derive took qpos0 without saying so
+out=$("$hbal" derive "$repo/mjcf/humanoid.xml" --contacts left_foot,right_foot --order 2 \
+  -o "$tmp/default.json") || { echo "derive without --pose failed"; exit 1; }
+grep -qx "pose default: the model's qpos0 (no --pose or --qpos-file)" <<<"$out" ||
+  { echo "derive without --pose does not say its pose: $out"; exit 1; }
+out=$("$hbal" derive "$repo/mjcf/humanoid.xml" --pose upright --contacts left_foot,right_foot \
+  --order 2 -o "$tmp/upright.json")
+grep -q "^pose default" <<<"$out" && { echo "derive --pose upright says default"; exit 1; }
 echo "ok"

@@ -171,4 +171,24 @@ check "broken scenario gives one line naming file and line ($err)" \
   test "$(printf '%s\n' "$err" | grep -c .)" -eq 1 -a -n "$(grep -F "broken.yaml:3:" <<<"$err")"
 check "broken scenario leaves no output" test ! -e "$tmp/broken_out"
 
+# issue 34, item 12: a push of 1e308 N ended in "tip bound: the centre of mass is on the support
+# polygon's edge", naming no file or key (its squared norm overflowed). it is a run now: its
+# ankle bound the shoulder push's, the robot diverging at once, a fall; nothing on stderr
+sed 's/force: \[100, 0, 0\]/force: [1e308, 0, 0]/' "$tmp/short.yaml" > "$tmp/huge.yaml"
+"$hbal" run "$tmp/huge.yaml" --no-render --no-plots --out "$tmp/huge" > "$tmp/huge.log" \
+  2> "$tmp/huge.err"
+code=$?
+check "a push of 1e308 N: exit 1, its expectation failed, no error ($(cat "$tmp/huge.err"))" \
+  test $code -eq 1 -a ! -s "$tmp/huge.err"
+python3 - "$tmp/huge/summary.json" <<'SUMMARY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+push = s["pushes"][0]
+ok = s["fell"] and push["horizontal_force"] == 1e308
+# the bound of a rigid robot pivoting on its soles' edge: a few hundred newtons, finite
+ok = ok and 10 < push["ankle_bound_force"] < 1000
+print(("ok   " if ok else "FAIL ") + "a push of 1e308 N: a fall and a finite bound: " + repr(push))
+sys.exit(0 if ok else 1)
+SUMMARY
+[ $? -eq 0 ] || fail=1
 exit $fail

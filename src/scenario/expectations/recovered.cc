@@ -5,9 +5,12 @@
 // predicate (report.h, Recovered)
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "model/util/error.h"
 #include "scenario/expectation.h"
 #include "scenario/report.h"
 
@@ -64,10 +67,25 @@ class RecoveredExpectation : public Expectation {
     if (expect.Has("recovery")) {
       MapReader limits(expect.Get("recovery"), expect.file(), "'recovery'");
       limits.ReadPositive("window", &limits_.window);
+      if (limits.Has("window")) {
+        const int line = limits.Get("window").Mark().line + 1;  // 0: set by --set
+        window_at_ = expect.file() + (line > 0 ? ":" + std::to_string(line) : "");
+      }
       limits.ReadNumber("capture_margin", &limits_.capture_margin);
       limits.ReadPositive("q_max", &limits_.q_max);
       limits.ReadPositive("qdot_max", &limits_.qdot_max);
       limits.RejectUnknownKeys();
+    }
+  }
+  // a window given longer than the run was clamped to it, silently (issue 34); the default
+  // 0.5 s still is, for a shorter run
+  void Check(const Scenario& scenario) const override {
+    if (!window_at_.empty() && limits_.window > scenario.duration) {
+      char text[160];
+      std::snprintf(text, sizeof(text),
+                    ": 'recovery.window' of %g s is longer than the run (duration %g s)",
+                    limits_.window, scenario.duration);
+      throw Error(window_at_ + text);
     }
   }
   std::unique_ptr<Recorder> MakeRecorder() const override {
@@ -98,6 +116,7 @@ class RecoveredExpectation : public Expectation {
  private:
   std::optional<bool> recovered_;
   Limits limits_;
+  std::string window_at_;  // FILE:LINE of a recovery.window given
 };
 
 }  // namespace
