@@ -53,10 +53,11 @@ nice -n 10 cmake --build "$build" -j 2 --target "${binaries[@]}" >> "$log" 2>&1 
   { tail -n 60 "$log"; exit 1; }
 echo "fuzz: built ${binaries[*]} (log in $log)"
 
-# longest input per target: a scenario file or MODEL.json is a few kB
+# longest input per target: a scenario file or MODEL.json is a few kB, an mjcf robot 5-13 kB
 max_len() {
   case "$1" in
     model_io) echo 65536 ;;
+    mjcf_step) echo 16384 ;;
     *) echo 8192 ;;
   esac
 }
@@ -64,6 +65,7 @@ max_len() {
 dict() {
   case "$1" in
     model_io) echo "$repo/tests/fuzz/model_io.dict" ;;
+    mjcf_step) echo "$repo/tests/fuzz/mjcf.dict" ;;
     *) echo "$repo/tests/fuzz/yaml.dict" ;;
   esac
 }

@@ -15,9 +15,11 @@
 
 #include <unistd.h>
 
+#include "model/robot.h"
 #include "model/util/error.h"
 #include "reduction/model_io.h"
 #include "scenario/scenario.h"
+#include "scenario/simulation.h"
 
 namespace hbal::fuzz {
 
@@ -144,6 +146,49 @@ inline Outcome RunModelIo(std::string_view bytes, const std::string& folder) {
   TemporaryFile file(folder, "model", ".json", bytes);
   try {
     LoadReducedModel(file.path());
+    return {true, ""};
+  } catch (const Error& e) {
+    return {false, e.what()};
+  }
+}
+
+// an mjcf text loaded, a controller made for it (order 2 on its bodies named *foot, at its
+// first keyframe) and 10 steps run under it, as `hbal run` does. skipped (not loaded, no error)
+// when the model is one no run takes that long to step: a timestep outside [0.1, 10] ms, over
+// 100 dof, or no body named *foot
+inline Outcome RunMjcfStep(std::string_view bytes, const std::string& folder) {
+  TemporaryFile file(folder, "robot", ".xml", bytes);
+  try {
+    Robot robot = Robot::Load(file.path(), LoadOptions{false});
+    const mjModel* m = robot.model();
+    if (!(m->opt.timestep >= 1e-4 && m->opt.timestep <= 1e-2) || m->nv > 100) return {};
+    Scenario scenario;
+    scenario.path = file.path();
+    scenario.name = "fuzz_mjcf";
+    scenario.robot = file.path();
+    scenario.duration = 10 * m->opt.timestep;
+    scenario.solver_check = 0;  // the other backend's timing: not this target's
+    ControllerSpec controller;
+    controller.order = 2;
+    controller.sampling.samples = DefaultSamples(2);
+    controller.contacts.clear();
+    for (const std::string& name : robot.BodyNames()) {
+      if (name.size() >= 4 && name.compare(name.size() - 4, 4, "foot") == 0) {
+        controller.contacts.push_back(name);
+      }
+    }
+    if (controller.contacts.empty()) return {};
+    const std::vector<std::string> keys = robot.KeyframeNames();
+    controller.nominal_pose.keyframe = keys.empty() ? "default" : keys[0];
+    scenario.initial_pose = controller.nominal_pose;
+    scenario.controllers = {controller};
+    RunCallbacks callbacks;
+    callbacks.keep_trajectory = false;
+    const RunResult result = RunScenario(scenario, callbacks);
+    if (!(std::abs(result.timestep - m->opt.timestep) == 0)) {
+      std::fprintf(stderr, "fuzz: the run's timestep is not the model's\n");
+      std::abort();
+    }
     return {true, ""};
   } catch (const Error& e) {
     return {false, e.what()};

@@ -84,6 +84,13 @@ TEST(FuzzRegressions, ModelIoCorpusLoads) {
   EXPECT_EQ(r.loaded, r.inputs) << r.errors;
 }
 
+TEST(FuzzRegressions, MjcfStepCorpusStepsEveryRobot) {
+  // the seeds are the project's robots: each loads and takes its 10 steps under a controller
+  Result r = Replay(testing::RepoPath("tests/fuzz/corpus/mjcf_step"), fuzz::RunMjcfStep);
+  EXPECT_GE(r.inputs, 4);
+  EXPECT_EQ(r.loaded, r.inputs) << r.errors;
+}
+
 // the reproducers: an hbal::Error or a load, nothing else (a crash fails the test binary)
 TEST(FuzzRegressions, ScenarioLoaderFindings) {
   Replay(testing::RepoPath("tests/fuzz/regressions/scenario_loader"), fuzz::RunScenarioLoader);
