@@ -122,7 +122,10 @@ void PrintPose(const InfoOptions& options, Robot& robot, const std::vector<int>&
   ConstrainedDynamics dyn = ComputeConstrainedDynamics(
       m, robot.data(), qpos, Eigen::VectorXd::Zero(m->nv), bodies, DynamicsTerms::kPhiOnly);
   std::printf("contacts %s\n", options.contacts.c_str());
-  std::printf("constraints %d\n", static_cast<int>(dyn.Jc.rows()));
+  // legs without an ankle roll: two flat feet's rows depend on each other (Φ from the others)
+  const int rows = static_cast<int>(dyn.Jc.rows());
+  std::printf("constraints %d, independent %d\n", rows,
+              rows - static_cast<int>(dyn.dependent_rows.size()));
   std::printf("rank %d\n", SymmetricRank(dyn.Phi));
   ContactTorque hold = ComputeHoldingTorque(m, robot.data(), qpos, bodies);
   std::printf("tau0_norm %.4f\n", hold.tau.norm());

@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 
 #include "control/torque_optimization.h"
+#include "model/constrained_dynamics.h"
 #include "model/util/bit_equal.h"
 
 namespace hbal {
@@ -71,10 +72,9 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   }
   if (!structured_) return false;
   const int n = static_cast<int>(dyn.M.rows()), nu = static_cast<int>(dyn.St.cols());
-  const int nf = static_cast<int>(jp.rows()), m = static_cast<int>(dyn.Jc.rows());
+  const int nf = static_cast<int>(jp.rows());
   const int k = static_cast<int>(input_map.rows());
-  const int nb = n - nu, p = nb + m, free = n - p;
-  if (free < 0) return false;
+  const int nb = n - nu;
   w_a_ = weights.w_a;
 
   // τ = D⁻¹(M_a θ̈ + h_a − J_p,aᵀ f) from the actuated rows of eq. (4), so ÛᵀSᵀτ = B̃(...) = K θ̈ +
@@ -95,34 +95,36 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
   kt_product_.Run(m_a, b_scaled_t_, kt_.leftCols(k));
   kt_.col(k) = terms.qacc_star;
 
-  // A θ̈ = c + A_f f with A = [J_C; M_b]: J_C θ̈ = −J̇_C θ̇ (eq. 6), M_b θ̈ = J_p,bᵀ f − h_b
-  // (eq. 4), every row scaled to |A_i| = 1 (A kept as it is, not Aᵀ: its products are then the
-  // kernels' own, A Aᵀ and A[Kᵀ θ̈*]). A Aᵀ = L Lᵀ makes Q₁ = AᵀL⁻ᵀ orthonormal with
-  // Aᵀ = Q₁Lᵀ, so ζ₁ = Q₁ᵀθ̈ = L⁻¹(c + A_f f); Q₁ is never formed. J_C's rows come first: A_f is
-  // zero on them, so F = L⁻¹A_f is zero there too and only the base rows' corner of L is solved
-  a_.resize(p, n);
-  a_.topRows(m) = dyn.Jc;
-  for (int j = 0; j < nb; ++j) a_.row(m + j) = dyn.M.col(base_row_[j]).transpose();  // symmetric
-  row_scale_ = a_.rowwise().norm().cwiseInverse();
-  a_.array().colwise() *= row_scale_.array();
-  gram_.resize(p, p);
-  gram_product_.Run(a_, a_, gram_);
-  gram_llt_.compute(gram_);
+  // A = [J_C; M_b] and the cholesky of A Aᵀ (BuildConstraintRows)
+  const int m = BuildConstraintRows(dyn, nullptr);
+  // J_C's rows that depend on the rows before them (legs without an ankle roll) left out: the
+  // others impose the same constraint (6), and the point forces in f are all kept
+  if (!ContactRowsIndependent(m)) {
+    jc_rows_ = IndependentRows(dyn.Jc);
+    BuildConstraintRows(dyn, &jc_rows_);
+  } else {
+    jc_rows_.clear();
+  }
+  const int mc = static_cast<int>(a_.rows()) - nb;  // J_C's rows in A
+  const int p = nb + mc;
+  if (n - p < 0) return false;
   if (gram_llt_.info() != Eigen::Success) return false;
   const auto l = gram_llt_.matrixL();
   const auto l_diagonal = gram_llt_.matrixLLT().diagonal();
   if (p > 0 && !(l_diagonal.minCoeff() > kRank * l_diagonal.maxCoeff())) return false;
   // [F ζ₁₀] = L⁻¹[A_f c]: F = [0; L_bb⁻¹A_f,b] (L_bb the base rows' diagonal block of L)
   // (F's zero rows are set when the sizes change: nothing else writes them)
-  if (f_map_.rows() != p || f_map_.cols() != nf + 1 || zero_rows_ != m) {
+  if (f_map_.rows() != p || f_map_.cols() != nf + 1 || zero_rows_ != mc) {
     f_map_.setZero(p, nf + 1);
-    zero_rows_ = m;
+    zero_rows_ = mc;
   }
-  for (int i = 0; i < m; ++i) f_map_(i, nf) = row_scale_[i] * -dyn.Jcdot_qvel[i];
+  for (int i = 0; i < mc; ++i) {
+    f_map_(i, nf) = row_scale_[i] * -dyn.Jcdot_qvel[jc_rows_.empty() ? i : jc_rows_[i]];
+  }
   for (int j = 0; j < nb; ++j) {
-    const double scale = row_scale_[m + j];
-    f_map_.row(m + j).head(nf) = scale * jp.col(base_row_[j]).transpose();
-    f_map_(m + j, nf) = scale * -dyn.h[base_row_[j]];
+    const double scale = row_scale_[mc + j];
+    f_map_.row(mc + j).head(nf) = scale * jp.col(base_row_[j]).transpose();
+    f_map_(mc + j, nf) = scale * -dyn.h[base_row_[j]];
   }
   gram_llt_.matrixLLT()
       .bottomRightCorner(nb, nb)
@@ -199,6 +201,41 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
     corners_ = corners;
     unknowns_ = nf;
     friction_ = weights.friction;
+  }
+  return true;
+}
+
+int CondensedTorqueQp::BuildConstraintRows(const ConstrainedDynamics& dyn,
+                                           const std::vector<int>* rows) {
+  // A θ̈ = c + A_f f with A = [J_C; M_b]: J_C θ̈ = −J̇_C θ̇ (eq. 6), M_b θ̈ = J_p,bᵀ f − h_b
+  // (eq. 4), every row scaled to |A_i| = 1 (A kept as it is, not Aᵀ: its products are then the
+  // kernels' own, A Aᵀ and A[Kᵀ θ̈*]). A Aᵀ = L Lᵀ makes Q₁ = AᵀL⁻ᵀ orthonormal with
+  // Aᵀ = Q₁Lᵀ, so ζ₁ = Q₁ᵀθ̈ = L⁻¹(c + A_f f); Q₁ is never formed. J_C's rows come first: A_f is
+  // zero on them, so F = L⁻¹A_f is zero there too and only the base rows' corner of L is solved
+  const int n = static_cast<int>(dyn.M.rows()), nb = static_cast<int>(base_row_.size());
+  const int m = rows ? static_cast<int>(rows->size()) : static_cast<int>(dyn.Jc.rows());
+  const int p = nb + m;
+  a_.resize(p, n);
+  if (rows) {
+    a_.topRows(m) = dyn.Jc(*rows, Eigen::all);
+  } else {
+    a_.topRows(m) = dyn.Jc;
+  }
+  for (int j = 0; j < nb; ++j) a_.row(m + j) = dyn.M.col(base_row_[j]).transpose();  // symmetric
+  row_scale_ = a_.rowwise().norm().cwiseInverse();
+  a_.array().colwise() *= row_scale_.array();
+  gram_.resize(p, p);
+  gram_product_.Run(a_, a_, gram_);
+  gram_llt_.compute(gram_);
+  return m;
+}
+
+bool CondensedTorqueQp::ContactRowsIndependent(int m) const {
+  if (gram_llt_.info() != Eigen::Success) return false;
+  // the rows are scaled to norm 1: the gram's diagonal is 1 (DependentRows' test)
+  const auto l_diagonal = gram_llt_.matrixLLT().diagonal();
+  for (int i = 0; i < m; ++i) {
+    if (!(l_diagonal[i] * l_diagonal[i] > kDependentRow)) return false;
   }
   return true;
 }

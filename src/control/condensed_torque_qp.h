@@ -23,6 +23,7 @@
 
 namespace hbal {
 
+struct ConstrainedDynamics;
 struct TorqueProblemTerms;
 struct TorqueWeights;
 
@@ -41,6 +42,11 @@ class CondensedTorqueQp {
  private:
   // the row of Sᵀ each actuator drives (gear_ its entry) and the rows none drives
   bool FindActuatedRows(const Eigen::MatrixXd& st);
+  // A = [J_C; M_b] (J_C's `rows`, all when null), its rows scaled, A Aᵀ and its cholesky; the
+  // count of J_C's rows in A
+  int BuildConstraintRows(const ConstrainedDynamics& dyn, const std::vector<int>* rows);
+  // whether the cholesky met no dependent row among J_C's first m
+  bool ContactRowsIndependent(int m) const;
   // a's actuated columns (a: M, or J_p and J_eq): a block of a itself when they are one run of
   // consecutive columns (no copy), else `gathered`, the copy Formulate made
   Eigen::Ref<const Eigen::MatrixXd> Actuated(const Eigen::MatrixXd& a,
@@ -53,6 +59,7 @@ class CondensedTorqueQp {
   std::vector<char> driven_;
   Eigen::VectorXd gear_, gear_inverse_;
   Eigen::MatrixXd a_;                      // A = [J_C; M_b], each row scaled to 1
+  std::vector<int> jc_rows_;               // J_C's independent rows when some depend, else empty
   Eigen::VectorXd row_scale_;
   Eigen::MatrixXd gram_;                   // A Aᵀ = L Lᵀ
   Eigen::LLT<Eigen::MatrixXd> gram_llt_;

@@ -102,16 +102,18 @@ QuadraticProgram TorqueOptimizer::Formulate(const TorqueProblemTerms& terms) con
   qp.g.segment(tau_at, nu) =
       -weights_.w_u * input_map_.transpose() * (terms.u_star + input_map_ * tau0_);  // eq. (30)
 
-  // eq. (4) and eq. (6)
-  const int m = static_cast<int>(dyn.Jc.rows());
+  // eq. (4) and eq. (6), on J_C's independent rows (those that depend on them, as with legs
+  // without an ankle roll, add nothing; every point force stays)
+  const std::vector<int> rows = IndependentRows(dyn.Jc);
+  const int m = static_cast<int>(rows.size());
   qp.A_eq = Eigen::MatrixXd::Zero(n + m, nx);
   qp.A_eq.topLeftCorner(n, n) = dyn.M;
   qp.A_eq.block(0, tau_at, n, nu) = -dyn.St;
   qp.A_eq.block(0, f_at, n, nf) = -terms.corner_jacobian.transpose();
   qp.A_eq.block(0, lambda_at, n, ne) = -dyn.Jc.bottomRows(ne).transpose();
-  qp.A_eq.bottomLeftCorner(m, n) = dyn.Jc;
+  qp.A_eq.bottomLeftCorner(m, n) = dyn.Jc(rows, Eigen::all);
   qp.b_eq.resize(n + m);
-  qp.b_eq << -dyn.h, -dyn.Jcdot_qvel;
+  qp.b_eq << -dyn.h, -dyn.Jcdot_qvel(rows);
 
   // friction pyramid: μf_z ∓ f_x ≥ 0, μf_z ∓ f_y ≥ 0
   qp.A_in = FrictionPyramidRows(corners, weights_.friction, nx, f_at);

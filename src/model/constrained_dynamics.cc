@@ -172,6 +172,31 @@ void CheckState(const mjModel* m, Eigen::Ref<const Eigen::VectorXd> qpos,
   }
 }
 
+// whether the cholesky of a gram matrix met no dependent row: every pivot above kDependentRow
+// of its diagonal entry (the same test as DependentRows', on the factor already made)
+bool PivotsIndependent(const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::MatrixXd& gram) {
+  if (llt.info() != Eigen::Success) return false;
+  const Eigen::MatrixXd& l = llt.matrixLLT();
+  for (Eigen::Index i = 0; i < gram.rows(); ++i) {
+    if (!(l(i, i) * l(i, i) > kDependentRow * gram(i, i))) return false;
+  }
+  return true;
+}
+
+// 0 ... count − 1 without the ascending indices `removed`
+std::vector<int> Complement(const std::vector<int>& removed, Eigen::Index count) {
+  std::vector<int> kept;
+  size_t next = 0;
+  for (int i = 0; i < static_cast<int>(count); ++i) {
+    if (next < removed.size() && removed[next] == i) {
+      ++next;
+    } else {
+      kept.push_back(i);
+    }
+  }
+  return kept;
+}
+
 // eqs. (4)-(6) from d, whose stages are done at (qpos, qvel): M, h, Sᵀ, J_C, J̇_C θ̇ (the rates
 // and h only when all)
 void ReadEquationOfMotion(const mjModel* m, const mjData* d, Eigen::Ref<const Eigen::VectorXd> qpos,
@@ -259,24 +284,41 @@ void ComputeConstrainedDynamics(const mjModel* m, mjData* d,
     if (!(pivot > 0) || !std::isfinite(pivot)) throw Error("dynamics: M is not positive definite");
   }
   Eigen::MatrixXd m_inv = InverseInertiaLower(m, d);
+  dyn.dependent_rows.clear();
   if (dyn.Jc.rows() > 0) {
     // M⁻¹ J_Cᵀ
-    const Eigen::MatrixXd x = m_inv.selfadjointView<Eigen::Lower>() * dyn.Jc.transpose();
-    Eigen::LLT<Eigen::MatrixXd> a_llt(dyn.Jc * x);  // J_C M⁻¹ J_Cᵀ = L Lᵀ
-    if (a_llt.info() != Eigen::Success) {
-      throw Error("dynamics: the contact constraints are not independent at this pose "
-                  "(J_C is rank-deficient)");
+    Eigen::MatrixXd x = m_inv.selfadjointView<Eigen::Lower>() * dyn.Jc.transpose();
+    Eigen::MatrixXd gram = dyn.Jc * x;  // J_C M⁻¹ J_Cᵀ
+    Eigen::LLT<Eigen::MatrixXd> a_llt(gram);  // = L Lᵀ
+    const Eigen::VectorXd* rate = &dyn.Jcdot_qvel;
+    Eigen::VectorXd kept_rate;
+    if (!PivotsIndependent(a_llt, gram)) {
+      // dependent rows (a leg without an ankle roll): Φ and φ from the independent ones, the
+      // same matrices (the constraints they impose are all of J_C's)
+      dyn.dependent_rows = DependentRows(gram);
+      const std::vector<int> kept = Complement(dyn.dependent_rows, dyn.Jc.rows());
+      x = Eigen::MatrixXd(x(Eigen::all, kept));
+      gram = Eigen::MatrixXd(gram(kept, kept));
+      a_llt.compute(gram);
+      if (all) {
+        kept_rate = dyn.Jcdot_qvel(kept);
+        rate = &kept_rate;
+      }
     }
     // M⁻¹ J_Cᵀ (J_C M⁻¹ J_Cᵀ)⁻¹ J_C M⁻¹ = Wᵀ W with Wᵀ = M⁻¹ J_Cᵀ L⁻ᵀ, solved column by column
     // with axpys down its contiguous columns (Eigen's blocked solve costs 7x at 12 x 12)
-    Eigen::MatrixXd wt = x;
-    const Eigen::MatrixXd& l = a_llt.matrixLLT();
-    for (Eigen::Index j = 0; j < wt.cols(); ++j) {
-      for (Eigen::Index k = 0; k < j; ++k) wt.col(j) -= l(j, k) * wt.col(k);
-      wt.col(j) /= l(j, j);
+    if (x.cols() > 0) {
+      Eigen::MatrixXd wt = x;
+      const Eigen::MatrixXd& l = a_llt.matrixLLT();
+      for (Eigen::Index j = 0; j < wt.cols(); ++j) {
+        for (Eigen::Index k = 0; k < j; ++k) wt.col(j) -= l(j, k) * wt.col(k);
+        wt.col(j) /= l(j, j);
+      }
+      m_inv.selfadjointView<Eigen::Lower>().rankUpdate(wt, -1);
+      if (all) dyn.phi = -x * a_llt.solve(*rate);
+    } else if (all) {
+      dyn.phi = Eigen::VectorXd::Zero(nv);
     }
-    m_inv.selfadjointView<Eigen::Lower>().rankUpdate(wt, -1);
-    if (all) dyn.phi = -x * a_llt.solve(dyn.Jcdot_qvel);
   }
   // one triangle, copied to the other: Φ is symmetric to the last bit
   m_inv.triangularView<Eigen::StrictlyUpper>() = m_inv.transpose();
@@ -301,6 +343,39 @@ void EquationOfMotionFromData(const mjModel* m, const mjData* d,
   ReadEquationOfMotion(m, d, qpos, qvel, contact_bodies, true, dyn);
   dyn->Phi.resize(0, 0);
   dyn->phi.resize(0);
+}
+
+std::vector<int> DependentRows(const Eigen::MatrixXd& gram) {
+  const Eigen::Index n = gram.rows();
+  // l.row(i) holds row i of the factor over the kept rows so far (column c: the c-th kept row)
+  Eigen::MatrixXd l = Eigen::MatrixXd::Zero(n, n);
+  std::vector<int> kept, dependent;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (size_t c = 0; c < kept.size(); ++c) {
+      const int r = kept[c];
+      const Eigen::Index t = static_cast<Eigen::Index>(c);
+      l(i, t) = (gram(i, r) - l.row(i).head(t).dot(l.row(r).head(t))) / l(r, t);
+    }
+    const Eigen::Index width = static_cast<Eigen::Index>(kept.size());
+    const double pivot = gram(i, i) - l.row(i).head(width).squaredNorm();
+    if (pivot > kDependentRow * gram(i, i)) {
+      l(i, width) = std::sqrt(pivot);
+      kept.push_back(static_cast<int>(i));
+    } else {
+      l.row(i).setZero();
+      dependent.push_back(static_cast<int>(i));
+    }
+  }
+  return dependent;
+}
+
+std::vector<int> IndependentRows(const Eigen::MatrixXd& jc) {
+  Eigen::MatrixXd scaled = jc;
+  for (Eigen::Index i = 0; i < scaled.rows(); ++i) {
+    const double norm = scaled.row(i).norm();
+    if (norm > 0) scaled.row(i) /= norm;
+  }
+  return Complement(DependentRows(scaled * scaled.transpose()), jc.rows());
 }
 
 int SymmetricRank(const Eigen::MatrixXd& symmetric, double relative_tolerance) {

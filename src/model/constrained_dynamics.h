@@ -19,6 +19,10 @@ struct ConstrainedDynamics {
   Eigen::MatrixXd Jc;
   Eigen::VectorXd Jcdot_qvel;  // J̇_C θ̇, m (eq. 6)
   int equality_rows = 0;       // the joint-coupling rows at the end of Jc
+  // the rows of Jc that depend on the rows before them, ascending (DependentRows): Φ and φ
+  // are made from the others. empty for most robots; two flat feet on legs of five joints (no
+  // ankle roll) have one (J_C's rank 11 of 12)
+  std::vector<int> dependent_rows;
   Eigen::MatrixXd Phi;         // constrained inverse inertia Φ, n x n (eq. 7)
   Eigen::VectorXd phi;         // φ, n (eq. 7)
 
@@ -62,6 +66,23 @@ Eigen::MatrixXd ContactJacobian(const mjModel* m, const mjData* d,
                                 const std::vector<int>& contact_bodies);
 void ContactJacobian(const mjModel* m, const mjData* d, const std::vector<int>& contact_bodies,
                      Eigen::MatrixXd* jac);
+
+// a row of J_C whose part outside the span of the rows before it is below this fraction of it
+// (squared: the pivot of the gram matrix's cholesky in row order against its diagonal entry,
+// sin² of the angle between the row and that span) depends on them: within 0.57° of the span.
+// measured (tests/robots): legs of five joints give 1e-15-3e-7 through a push as the pelvis
+// rolls, near-dependent rows the torque optimisation must not enforce (kept, they ask for the
+// large accelerations of a near-singular closed chain and the robot falls); legs of six 2.6e-2
+constexpr double kDependentRow = 1e-4;
+
+// the rows of a gram matrix G = A Aᵀ (A's rows in any metric) that depend on the rows before
+// them: a cholesky in row order that skips each row whose pivot is below kDependentRow times
+// its diagonal entry (a zero row is dependent). ascending
+std::vector<int> DependentRows(const Eigen::MatrixXd& gram);
+
+// the independent rows of jc (those DependentRows of its row-normalised gram does not list),
+// ascending
+std::vector<int> IndependentRows(const Eigen::MatrixXd& jc);
 
 // rank of a symmetric psd matrix: eigenvalues above relative_tolerance times the largest
 int SymmetricRank(const Eigen::MatrixXd& symmetric, double relative_tolerance = 1e-9);

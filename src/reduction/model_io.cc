@@ -118,6 +118,8 @@ void SaveReducedModel(const ReducedModel& model, const std::string& path) {
   root["tau0"] = VectorJson(model.tau0);
   root["tau0_floor_can_hold"] = model.tau0_floor_can_hold;
   root["nv"] = model.nv;
+  root["constraints"] = model.constraints;
+  root["independent_constraints"] = model.independent_constraints;
   root["rank"] = model.rank;
   root["singular_values"] = VectorJson(model.singular_values);
   root["k"] = model.k;
@@ -178,6 +180,11 @@ ReducedModel LoadReducedModel(const std::string& path) {
   model.tau0 = r.Vector("tau0", -1);
   model.nv = r.Int("nv");
   model.rank = r.Int("rank");
+  // (files written before the counts were kept have neither)
+  if (root.contains("constraints")) model.constraints = r.Int("constraints");
+  if (root.contains("independent_constraints")) {
+    model.independent_constraints = r.Int("independent_constraints");
+  }
   model.k = r.Int("k");
   const int n = model.nv, k = model.k, nu = static_cast<int>(model.tau0.size());
   if (n <= 0 || k <= 0 || k > n) throw Error(path + ": 'k' and 'nv' must satisfy 0 < k <= nv");

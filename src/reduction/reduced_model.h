@@ -35,6 +35,9 @@ struct ReducedModel {
   Eigen::VectorXd qpos0;  // θ₀, nq
   Eigen::VectorXd tau0;   // τ₀, nu (eq. 8)
   int nv = 0;
+  // J_C's rows at θ₀ (eq. 6) and how many of them are independent (fewer for legs without an
+  // ankle roll: Φ is made from those, model/constrained_dynamics.h)
+  int constraints = 0, independent_constraints = 0;
   int rank = 0;                     // l
   Eigen::VectorXd singular_values;  // all n σ of Φ₀, descending
   int k = 0;

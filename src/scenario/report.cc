@@ -21,6 +21,9 @@ nlohmann::json ModelSummary(const ReducedModel& model) {
   json["k"] = model.k;
   json["contacts"] = model.contacts;
   json["rank"] = model.rank;
+  // J_C's rows at the nominal pose, and the independent ones Φ is made from
+  json["constraints"] = {{"rows", model.constraints},
+                         {"independent", model.independent_constraints}};
   json["Sigma"] = std::vector<double>(model.Sigma.begin(), model.Sigma.end());
   json["G_relative_difference"] = model.G_relative_difference;
   return json;

@@ -8,7 +8,7 @@ out=$("$hbal" info "$repo/mjcf/humanoid.xml" --contacts left_foot,right_foot --p
   echo "hbal info failed"; exit 1; }
 echo "$out"
 fail=0
-for line in "nv 38" "nq 39" "nu 32" "constraints 12" "rank 26"; do
+for line in "nv 38" "nq 39" "nu 32" "constraints 12, independent 12" "rank 26"; do
   grep -qx "$line" <<<"$out" || { echo "missing line: $line"; fail=1; }
 done
 # upright, the com is over the middle of the soles (mjcf/README.md): equal margins ahead and

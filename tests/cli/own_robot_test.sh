@@ -32,7 +32,7 @@ grep -q "^hbal: error: .*left_foot' is 0.215 m above the floor.*--pose stand" <<
 # 3. the stand pose: both feet hold τ₀, rank 15 (27 dof less 12 constraints), saved and read back
 out=$("$hbal" info "$humanoid" --contacts left_foot,right_foot --pose stand \
   --save-pose "$work/stand.json") || { echo "info --pose stand failed"; exit 1; }
-for line in "pose stand" "constraints 12" "rank 15" "tau0_floor_can_hold yes"; do
+for line in "pose stand" "constraints 12, independent 12" "rank 15" "tau0_floor_can_hold yes"; do
   has "$out" "$line"
 done
 again=$("$hbal" info "$humanoid" --contacts left_foot,right_foot --qpos-file "$work/stand.json") ||

@@ -11,6 +11,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
+#include <Eigen/SVD>
 #include <gtest/gtest.h>
 
 #include "model/robot.h"
@@ -321,6 +322,91 @@ std::string TwoHingeModel(bool nested, double gear) {
          (nested ? b + "</body>" : "</body>" + b) + R"(</body></worldbody><actuator>
     <motor joint="ja" gear=")" + std::to_string(gear) + R"("/>
     <motor joint="jb" gear=")" + std::to_string(2 * gear) + R"("/></actuator></mujoco>)";
+}
+
+// Φ another way: a null-space basis Z of J_C (its right singular vectors past its rank),
+// Φ = Z (Zᵀ M Z)⁻¹ Zᵀ (METHOD.md), which needs no independent rows
+MatrixXd NullSpacePhi(const ConstrainedDynamics& dyn) {
+  Eigen::JacobiSVD<MatrixXd> svd(dyn.Jc, Eigen::ComputeFullV);
+  svd.setThreshold(1e-9);
+  const MatrixXd z = svd.matrixV().rightCols(dyn.Jc.cols() - svd.rank());
+  return z * (z.transpose() * dyn.M * z).ldlt().solve(z.transpose());
+}
+
+// legs of five joints (no ankle roll, tests/robots/five_joint_legs.xml), soles flat, knees bent
+class FiveJointLegsTest : public ::testing::Test {
+ protected:
+  FiveJointLegsTest()
+      : robot_(Robot::Load(testing::RepoPath("tests/robots/five_joint_legs.xml"))) {
+    feet_ = robot_.BodyIds({"left_foot", "right_foot"});
+    bent_ = Eigen::Map<const VectorXd>(robot_.model()->qpos0, robot_.nq());
+    for (const char* side : {"left", "right"}) {
+      const std::string s = side;
+      Set(s + "_hip_pitch", -0.15);
+      Set(s + "_knee", 0.3);
+      Set(s + "_ankle_pitch", -0.15);
+    }
+  }
+  void Set(const std::string& joint, double value) {
+    bent_[robot_.model()->jnt_qposadr[mj_name2id(robot_.model(), mjOBJ_JOINT, joint.c_str())]] =
+        value;
+  }
+
+  Robot robot_;
+  std::vector<int> feet_;
+  VectorXd bent_;
+};
+
+TEST_F(FiveJointLegsTest, TheFeetsRowsHaveRankElevenAndPhiIsTheNullSpaceFormula) {
+  const mjModel* m = robot_.model();
+  std::mt19937 rng(5);
+  // a velocity the contacts allow: a random one less its part in J_C's row space
+  const ConstrainedDynamics at_rest = ComputeConstrainedDynamics(
+      m, robot_.data(), bent_, VectorXd::Zero(m->nv), feet_, DynamicsTerms::kEquationOfMotion);
+  VectorXd qvel = RandomVector(m->nv, 0.3, rng);
+  qvel -= at_rest.Jc.completeOrthogonalDecomposition().solve(at_rest.Jc * qvel);
+  const ConstrainedDynamics dyn =
+      ComputeConstrainedDynamics(m, robot_.data(), bent_, qvel, feet_);
+  // one of the 12 rows depends on the others: the lateral force through both hips' centres
+  ASSERT_EQ(dyn.Jc.rows(), 12);
+  EXPECT_EQ(dyn.dependent_rows.size(), 1u);
+  Eigen::JacobiSVD<MatrixXd> svd(dyn.Jc);
+  svd.setThreshold(1e-9);
+  EXPECT_EQ(svd.rank(), 11);
+  EXPECT_EQ(IndependentRows(dyn.Jc).size(), 11u);
+  // 1e-9 of Φ's largest entry: the two formulas' round-off (J_C's singular values span 1e-2..1e1)
+  const MatrixXd reference = NullSpacePhi(dyn);
+  EXPECT_LT((dyn.Phi - reference).cwiseAbs().maxCoeff(), 1e-9 * reference.cwiseAbs().maxCoeff());
+  // n − 11 non-zero eigenvalues, and Φ J_Cᵀ = 0 on all 12 rows
+  EXPECT_EQ(SymmetricRank(dyn.Phi), m->nv - 11);
+  EXPECT_LT((dyn.Phi * dyn.Jc.transpose()).cwiseAbs().maxCoeff(), 1e-9);
+  // φ keeps the independent rows' contact: J_C θ̈ + J̇_C θ̇ = 0 at θ̈ = Φ Sᵀ τ + φ (eq. 7), any
+  // τ (the dependent row's J̇_C θ̇ is the others' only to first order in the pose: a motion that
+  // rolls the pelvis parts the two hips' lines), to 1e-9 of the largest term
+  const VectorXd tau = RandomVector(m->nu, 5, rng);
+  const VectorXd qacc = dyn.Acceleration(tau);
+  const std::vector<int> rows = IndependentRows(dyn.Jc);
+  const VectorXd residual = dyn.Jc(rows, Eigen::all) * qacc + dyn.Jcdot_qvel(rows);
+  EXPECT_LT(residual.cwiseAbs().maxCoeff(),
+            1e-9 * std::max((dyn.Jc * qacc).cwiseAbs().maxCoeff(),
+                            dyn.Jcdot_qvel.cwiseAbs().maxCoeff()));
+}
+
+TEST(DependentRowsTest, ARowInTheSpanOfTheRowsBeforeItIsDependent) {
+  // rows 0 and 1 independent, row 2 = row 0 + row 1, row 3 zero, row 4 a new direction tilted
+  // 0.1° from row 0: 3e-6 of sin² is below kDependentRow (1e-4), so it depends too
+  MatrixXd a = MatrixXd::Zero(6, 4);
+  a.row(0) << 1, 0, 0, 0;
+  a.row(1) << 0, 2, 0, 0;
+  a.row(2) = a.row(0) + a.row(1);
+  const double tilt = 0.1 * M_PI / 180;
+  a.row(4) << std::cos(tilt), 0, std::sin(tilt), 0;
+  a.row(5) << 0, 0, 0, 3;
+  EXPECT_EQ(DependentRows(a * a.transpose()), (std::vector<int>{2, 3, 4}));
+  EXPECT_EQ(IndependentRows(a), (std::vector<int>{0, 1, 5}));
+  // tilted 5°, sin² = 7.6e-3: independent
+  a.row(4) << std::cos(50 * tilt), 0, std::sin(50 * tilt), 0;
+  EXPECT_EQ(IndependentRows(a), (std::vector<int>{0, 1, 4, 5}));
 }
 
 TEST(EquationOfMotionFromDataTest, OneBufferFollowsModelsOfOneSizeWithOtherTrees) {
