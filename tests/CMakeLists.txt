@@ -18,7 +18,8 @@ endforeach()
 target_sources(balance_controller_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/allocation_count.cc)
 
 # the command line: outputs and one-line errors
-foreach(script info bad_input derive run safe_runs study readme test_robots own_robot layers)
+foreach(script info bad_input derive run safe_runs study readme test_robots own_robot layers
+               torque_limits shipped_robots)
   add_test(NAME cli.${script}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}_test.sh $<TARGET_FILE:hbal>
                    ${HBAL_SOURCE_DIR})

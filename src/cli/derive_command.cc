@@ -10,10 +10,13 @@
 
 #include "cli/options.h"
 #include "cli/pose_options.h"
+#include "model/actuators.h"
+#include "model/contact_bodies.h"
 #include "model/equality_constraints.h"
 #include "model/floor.h"
 #include "model/robot.h"
 #include "model/util/error.h"
+#include "model/util/names.h"
 #include "model/util/utf8.h"
 #include "reduction/model_io.h"
 #include "reduction/reduced_model.h"
@@ -35,6 +38,7 @@ struct DeriveArgs {
   std::string seed = std::to_string(SamplingOptions().seed);  // checked by ParseSeed
   std::string output;
   std::string floor = "auto";
+  std::string actuators = "model";
 };
 
 // a sampling seed: digits only, within uint64 (CLI11 would wrap -1 and clamp 1e30)
@@ -61,9 +65,14 @@ void RunDerive(const DeriveArgs& args) {
       args.mjcf, args.floor == "none" ? FloorMode::kNone : FloorMode::kAuto);
   Robot& robot = loaded.robot;
   if (loaded.floor_added) std::printf("floor added: %s has none\n", args.mjcf.c_str());
+  if (args.actuators == "torque") ConvertServosToMotors(robot.mutable_model());
   CheckEqualityConstraints(robot.model(), robot.path());
   DeriveOptions options;
-  options.contacts = SplitNames(args.contacts);
+  std::string how;
+  options.contacts = NamedOrFoundContacts(robot, SplitNames(args.contacts), &how);
+  if (!how.empty()) {
+    std::printf("contacts found: %s (%s)\n", JoinNames(options.contacts).c_str(), how.c_str());
+  }
   Eigen::VectorXd qpos0 = ResolvePoseOptions(robot, args.pose, options.contacts);
   CheckPoseContacts(robot, qpos0, robot.BodyIds(options.contacts), args.pose);
   options.order = args.order;
@@ -90,7 +99,11 @@ void AddDeriveCommand(CLI::App& app) {
   CLI::App* derive = app.add_subcommand("derive", "derive a k-DOF linear model (paper III)");
   derive->add_option("mjcf", args->mjcf, "MJCF model file")->required();
   AddPoseOptions(derive, &args->pose);
-  derive->add_option("--contacts", args->contacts, "comma-separated contact bodies")->required();
+  derive->add_option("--contacts", args->contacts,
+                     "comma-separated contact bodies (default: the model's feet)");
+  derive->add_option("--actuators", args->actuators,
+                     "model (default) or torque: the position and velocity servos made motors")
+      ->check(CLI::IsMember({"model", "torque"}));
   derive->add_option("--order,-k", args->order, "k, the number of modes kept")->required();
   derive->add_option("--method", args->method, "how G and C are computed")
       ->check(CLI::IsMember({"sampled", "analytic"}));

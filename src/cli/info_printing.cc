@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/actuators.h"
 #include "model/constrained_dynamics.h"
 #include "model/equality_constraints.h"
 #include "model/floor.h"
@@ -29,7 +30,8 @@ void PrintMargins(const InfoOptions& options, Robot& robot, const Eigen::VectorX
   if (!margins.inside) {
     if (!options.push_body.empty()) {
       throw Error("info: no tip bound for --push " + options.push_body + ": the com is outside " +
-                  "the support polygon of " + options.contacts);
+                  "the support polygon of " + robot.BodyName(bodies[0]) +
+                  (bodies.size() > 1 ? " and the others" : ""));
     }
     std::printf("support_margin none (the com is outside the support polygon)\n");
     return;
@@ -54,6 +56,19 @@ void PrintMargins(const InfoOptions& options, Robot& robot, const Eigen::VectorX
               bound.impulse, bound.force, options.push_duration);
   std::printf("tip_pivot edge_distance %.4f lever %.4f inertia %.3f barrier %.3f\n",
               bound.edge_distance, bound.lever, bound.inertia, bound.barrier);
+}
+
+// how many actuators of each kind (model/actuators.h), the force-limited ones, the servos made
+// motors by --actuators torque
+void PrintActuators(const mjModel* m, const std::vector<std::string>& motors_made) {
+  int kinds[4] = {0, 0, 0, 0};
+  for (int i = 0; i < m->nu; ++i) ++kinds[static_cast<int>(KindOf(m, i))];
+  std::printf("actuators %d motors, %d position servos, %d velocity servos, %d other; "
+              "force-limited %d\n",
+              kinds[0], kinds[1], kinds[2], kinds[3], ReadActuatorBounds(m).Count());
+  if (!motors_made.empty()) {
+    std::printf("servos made motors %zu (--actuators torque)\n", motors_made.size());
+  }
 }
 
 }  // namespace
@@ -91,7 +106,8 @@ void PrintRoles(Robot& robot, const std::vector<int>& legs, const PoseOptions& p
   std::printf("%s\n", pose.knees.empty() ? "" : " (--knees)");
 }
 
-void PrintModel(const InfoOptions& options, const Robot& robot, bool floor_added) {
+void PrintModel(const InfoOptions& options, const LoadedRobot& loaded) {
+  const Robot& robot = loaded.robot;
   const mjModel* m = robot.model();
   std::printf("mjcf %s\n", options.mjcf.c_str());
   std::printf("nq %d\nnv %d\nnu %d\n", m->nq, m->nv, m->nu);
@@ -102,9 +118,11 @@ void PrintModel(const InfoOptions& options, const Robot& robot, bool floor_added
   std::printf("keyframes:");
   for (const std::string& name : robot.KeyframeNames()) std::printf(" %s", name.c_str());
   std::printf("\n");
-  std::printf("floor %s\n", floor_added ? "added (the model has none; --floor none to refuse)"
-                                        : HasFloor(m) ? "the model's" : "none");
+  std::printf("floor %s\n", loaded.floor_added
+                                 ? "added (the model has none; --floor none to refuse)"
+                                 : HasFloor(m) ? "the model's" : "none");
   std::printf("equality_constraints %d active\n", ActiveEqualityCount(m));
+  PrintActuators(m, loaded.motors_made);
 }
 
 void PrintPose(const InfoOptions& options, Robot& robot, const std::vector<int>& bodies,
@@ -121,7 +139,9 @@ void PrintPose(const InfoOptions& options, Robot& robot, const std::vector<int>&
   CheckPoseContacts(robot, qpos, bodies, options.pose);
   ConstrainedDynamics dyn = ComputeConstrainedDynamics(
       m, robot.data(), qpos, Eigen::VectorXd::Zero(m->nv), bodies, DynamicsTerms::kPhiOnly);
-  std::printf("contacts %s\n", options.contacts.c_str());
+  std::string names;
+  for (const std::string& name : contacts) names += (names.empty() ? "" : ",") + name;
+  std::printf("contacts %s\n", names.c_str());
   // legs without an ankle roll: two flat feet's rows depend on each other (Φ from the others)
   const int rows = static_cast<int>(dyn.Jc.rows());
   std::printf("constraints %d, independent %d\n", rows,

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "model/floor.h"
 #include "model/pose/named_pose.h"
 #include "model/robot.h"
 
@@ -22,10 +23,11 @@ struct InfoOptions {
   double push_duration = 0.1;
   std::string floor = "auto";
   std::string save_pose;  // write the pose's qpos here (json)
+  std::string actuators = "model";  // or torque: the servos made motors
 };
 
-// the model's sizes, bodies and keyframes: what any mjcf has
-void PrintModel(const InfoOptions& options, const Robot& robot, bool floor_added);
+// the model's sizes, bodies, keyframes and actuators: what any mjcf has
+void PrintModel(const InfoOptions& options, const LoadedRobot& loaded);
 
 // the roles of the pose generators (robot_roles.h), with what found them
 void PrintRoles(Robot& robot, const std::vector<int>& legs, const PoseOptions& pose);

@@ -6,10 +6,32 @@
 #include "scenario/report.h"
 
 namespace hbal {
+namespace {
+
+// the model's bounds on the actuators' forces that the controllers held, the first few
+void PrintTorqueBounds(const RunResult& r) {
+  std::string active = r.torque_bounds.empty() ? " none" : "";
+  for (size_t i = 0; i < r.torque_bounds.size() && i < 4; ++i) {
+    const TorqueBoundEvent& e = r.torque_bounds[i];
+    char text[160];
+    std::snprintf(text, sizeof(text), "%s %s %s %.4g from %.3f s (%.3f s)", i ? "," : "",
+                  e.actuator.c_str(), e.upper ? "upper" : "lower", e.bound, e.first_time,
+                  e.seconds);
+    active += text;
+  }
+  if (r.torque_bounds.size() > 4) {
+    active += ", " + std::to_string(r.torque_bounds.size() - 4) + " more";
+  }
+  std::printf("  torque bounds of %d actuators, held at one:%s\n", r.bounded_actuators,
+              active.c_str());
+}
+
+}  // namespace
 
 void PrintOutcome(const RunOutcome& outcome) {
   const RunResult& r = outcome.result;
   std::printf("%s: %s\n", outcome.name.c_str(), outcome.passed ? "passed" : "FAILED");
+  if (!r.contacts_found.empty()) std::printf("  contacts found: %s\n", r.contacts_found.c_str());
   if (r.fell) std::printf("  fell at %.3f s: %s\n", r.fall_time, r.fall_reason.c_str());
   for (const ExpectationResult& e : outcome.expectations) {
     std::printf("  %-16s %-4s value %.6g, limit %.6g\n", e.name.c_str(),
@@ -40,6 +62,10 @@ void PrintOutcome(const RunOutcome& outcome) {
   std::printf("  joint limits reached while controlled:%s\n", limits.c_str());
   std::printf("  largest torque while controlled: %.1f N·m at %s, %.3f s\n", r.torque_max,
               r.torque_max_actuator.c_str(), r.torque_max_time);
+  if (!r.motors_made.empty()) {
+    std::printf("  servos made motors (actuators: torque): %zu\n", r.motors_made.size());
+  }
+  if (r.bounded_actuators > 0) PrintTorqueBounds(r);
   std::printf("  capture point: closest to the support polygon's edge %.1f mm %s at %.3f s",
               1e3 * std::abs(r.capture_margin_min),
               r.capture_margin_min < 0 ? "outside" : "inside", r.capture_margin_min_time);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "control/stopwatch.h"
+#include "model/actuators.h"
 #include "model/constrained_dynamics.h"
 #include "model/contact_surface.h"
 #include "model/tangent.h"
@@ -15,8 +16,14 @@
 namespace hbal {
 namespace {
 
-TorqueWeights WeightsOf(const ControlParameters& p) {
+// the parameters' weights and the model's bounds on τ (none for robots without limits)
+TorqueWeights WeightsOf(const ControlParameters& p, const mjModel* m) {
   TorqueWeights weights;
+  const ActuatorBounds bounds = ReadActuatorBounds(m);
+  if (bounds.Any()) {
+    weights.tau_lower = bounds.lower;
+    weights.tau_upper = bounds.upper;
+  }
   weights.w_u = p.w_u;
   weights.w_a = p.w_a;
   weights.w_tau = p.w_tau;
@@ -67,9 +74,11 @@ BalanceController::BalanceController(const Robot& robot, const ReducedModel& mod
                                     LqrInputWeight(parameters, model.k))),
       observer_(model.A, model.B, robot.model()->opt.timestep, parameters.observer_poles[0],
                 parameters.observer_poles[1]),
-      optimizer_(model.input_map, model.tau0, WeightsOf(parameters), std::move(solver)),
+      optimizer_(model.input_map, model.tau0, WeightsOf(parameters, robot.model()),
+                 std::move(solver)),
       reference_(model.qpos0),
       last_tau_(model.tau0) {
+  RequireMotors(m_, robot.path());
   // the soles at the nominal pose, carried with the feet every step (on a data of the
   // constructor's own, freed after it: scratch_ is made only if a Step redoes the kinematics)
   MjDataPtr setup = NewData(m_);

@@ -60,8 +60,7 @@ bool CondensedTorqueQp::Formulate(const TorqueProblemTerms& terms,
     unknowns = &stacked_;
   }
   const Eigen::MatrixXd& jp = *unknowns;
-  if (weights.w_tau != 0 || std::isfinite(weights.torque_limit) || !(weights.w_a > 0) ||
-      !(weights.w_u > 0)) {
+  if (weights.w_tau != 0 || !(weights.w_a > 0) || !(weights.w_u > 0)) {
     return false;
   }
   // Sᵀ of joint motors is the same every step

@@ -8,8 +8,9 @@
 // what is left is a qp over the point forces (3 per contact point: 24 for two box soles), and
 // the forces λ of the model's joint couplings (free, as f without bounds or weight), whose only
 // constraints are the friction pyramids; its minimiser, expanded, is the full problem's
-// (the minimiser is unique). for W_τ = 0, no torque limit and an Sᵀ with one nonzero per
-// actuator (one joint each); otherwise TorqueOptimizer::Formulate is used.
+// (the minimiser is unique). for W_τ = 0 and an Sᵀ with one nonzero per actuator (one joint
+// each); otherwise TorqueOptimizer::Formulate is used. bounds on τ are not in it: the optimizer
+// checks its answer against them.
 #ifndef HBAL_CONTROL_CONDENSED_TORQUE_QP_H_
 #define HBAL_CONTROL_CONDENSED_TORQUE_QP_H_
 

@@ -1,5 +1,8 @@
 #include "control/torque_optimization.h"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <utility>
 
 #include "model/util/error.h"
@@ -23,6 +26,18 @@ double FullObjective(const TorqueWeights& w, const Eigen::MatrixXd& input_map,
 }
 
 }  // namespace
+
+bool TorqueWeights::Bounded() const {
+  return std::isfinite(torque_limit) || tau_lower.size() > 0 || tau_upper.size() > 0;
+}
+
+double TorqueWeights::Lower(int i) const {
+  return std::max(-torque_limit, tau_lower.size() > i ? tau_lower[i] : -torque_limit);
+}
+
+double TorqueWeights::Upper(int i) const {
+  return std::min(torque_limit, tau_upper.size() > i ? tau_upper[i] : torque_limit);
+}
 
 Eigen::VectorXd PointForceWeights(const TorqueProblemTerms& terms) {
   Eigen::VectorXd weights;
@@ -120,8 +135,10 @@ QuadraticProgram TorqueOptimizer::Formulate(const TorqueProblemTerms& terms) con
   qp.b_in = Eigen::VectorXd::Zero(4 * corners);
   qp.lower = Eigen::VectorXd::Constant(nx, -inf);
   qp.upper = Eigen::VectorXd::Constant(nx, inf);
-  qp.lower.segment(tau_at, nu).setConstant(-weights_.torque_limit);
-  qp.upper.segment(tau_at, nu).setConstant(weights_.torque_limit);
+  for (int i = 0; i < nu; ++i) {
+    qp.lower[tau_at + i] = weights_.Lower(i);
+    qp.upper[tau_at + i] = weights_.Upper(i);
+  }
   for (int c = 0; c < corners; ++c) qp.lower[f_at + 3 * c + 2] = 0;  // f_z ≥ 0
   return qp;
 }
@@ -142,16 +159,7 @@ void TorqueOptimizer::Solve(const TorqueProblemTerms& terms, TorqueSolution* out
   const int ne = terms.dynamics->equality_rows;
   PointForceWeights(terms, &point_weights_);  // checks the contact terms
   if (!condensed_.Formulate(terms, input_map_, tau0_, weights_)) {
-    QuadraticProgram qp = Formulate(terms);
-    QpSolution solution = solver_->Solve(qp);
-    if (log_) log_->push_back({qp, solution, qp});
-    result.status = solution.status;
-    if (solution.status != QpStatus::kSolved) return;
-    result.qacc = solution.x.head(n);
-    result.tau = solution.x.segment(n, nu);
-    result.corner_forces = solution.x.segment(n + nu, nf);
-    result.equality_forces = solution.x.tail(ne);
-    result.objective = solution.objective;
+    SolveFull(terms, &result);
     return;
   }
   // the condensed qp's unknowns: (f, λ)
@@ -162,6 +170,12 @@ void TorqueOptimizer::Solve(const TorqueProblemTerms& terms, TorqueSolution* out
     result.corner_forces = solution.x.head(nf);
     result.equality_forces = solution.x.tail(ne);
     condensed_.Expand(terms, solution.x, &result.qacc, &result.tau);
+    // past a bound on τ: the full problem, which has the bounds (the condensed one minimises τ
+    // out of them); within them its minimiser is the bounded problem's too
+    if (weights_.Bounded() && !WithinBounds(result.tau)) {
+      SolveFull(terms, &result);
+      return;
+    }
     result.objective = FullObjective(weights_, input_map_, input_tau0_, terms, result,
                                      point_weights_, &reduced_input_);
   }
@@ -174,6 +188,38 @@ void TorqueOptimizer::Solve(const TorqueProblemTerms& terms, TorqueSolution* out
     }
     log_->push_back({Formulate(terms), full, condensed_.qp()});
   }
+}
+
+void TorqueOptimizer::SolveFull(const TorqueProblemTerms& terms, TorqueSolution* out) {
+  TorqueSolution& result = *out;
+  const int n = static_cast<int>(terms.dynamics->M.rows());
+  const int nu = static_cast<int>(tau0_.size());
+  const int nf = static_cast<int>(terms.corner_jacobian.rows());
+  const int ne = terms.dynamics->equality_rows;
+  QuadraticProgram qp = Formulate(terms);
+  QpSolution solution = solver_->Solve(qp);
+  if (log_) log_->push_back({qp, solution, qp});
+  result.status = solution.status;
+  if (solution.status != QpStatus::kSolved) return;
+  result.qacc = solution.x.head(n);
+  result.tau = solution.x.segment(n, nu);
+  // onto the bounds the backend keeps to its tolerance (1e-9 relative): the torques the
+  // actuators apply, with nothing left for mujoco to clamp
+  if (weights_.Bounded()) {
+    for (int i = 0; i < nu; ++i) {
+      result.tau[i] = std::clamp(result.tau[i], weights_.Lower(i), weights_.Upper(i));
+    }
+  }
+  result.corner_forces = solution.x.segment(n + nu, nf);
+  result.equality_forces = solution.x.tail(ne);
+  result.objective = solution.objective;
+}
+
+bool TorqueOptimizer::WithinBounds(const Eigen::VectorXd& tau) const {
+  for (int i = 0; i < tau.size(); ++i) {
+    if (!(tau[i] >= weights_.Lower(i) && tau[i] <= weights_.Upper(i))) return false;
+  }
+  return true;
 }
 
 }  // namespace hbal

@@ -21,6 +21,14 @@ struct TorqueWeights {
   double w_tau = 0;    // W_τ (eq. 29)
   double friction = 1;  // μ: |f_x|, |f_y| ≤ μ f_z at every contact point
   double torque_limit = std::numeric_limits<double>::infinity();  // |τ| bound, N·m
+  // per actuator, the force it can apply (the model's limits, model/actuators.h); empty: none
+  Eigen::VectorXd tau_lower, tau_upper;
+
+  // some bound on τ: torque_limit or the per-actuator ones
+  bool Bounded() const;
+  // the bounds on τ_i, both of them
+  double Lower(int i) const;
+  double Upper(int i) const;
 };
 
 // the state-dependent terms at one control step
@@ -75,13 +83,16 @@ class TorqueOptimizer {
 
   // the qp of one step over x = (θ̈, τ, f) (exposed for tests and for recording problems)
   QuadraticProgram Formulate(const TorqueProblemTerms& terms) const;
-  // solves the condensed qp over f (condensed_torque_qp.h) when it applies, else Formulate's
+  // solves the condensed qp over f (condensed_torque_qp.h) when it applies, else Formulate's;
+  // with bounds on τ the condensed qp's answer stands when it keeps them (it is then the bounded
+  // problem's minimiser too), else Formulate's, which has them, is solved
   TorqueSolution Solve(const TorqueProblemTerms& terms);
   // the same into solution, reusing its storage and the optimizer's: with the condensed qp and
   // the active-set backend no heap allocation once the sizes are set (but when logging). on
   // failure only status is meaningful
   void Solve(const TorqueProblemTerms& terms, TorqueSolution* solution);
   const QpSolver& solver() const { return *solver_; }
+  const TorqueWeights& weights() const { return weights_; }
   // every later Solve appends its problem and solution here (nullptr: none)
   void set_log(std::vector<LoggedQp>* log) { log_ = log; }
 
@@ -96,6 +107,10 @@ class TorqueOptimizer {
   Eigen::VectorXd point_weights_, reduced_input_;
   QpSolution qp_solution_;
   std::vector<LoggedQp>* log_ = nullptr;
+
+  // Formulate's qp solved by the backend into result (and logged)
+  void SolveFull(const TorqueProblemTerms& terms, TorqueSolution* result);
+  bool WithinBounds(const Eigen::VectorXd& tau) const;
 };
 
 }  // namespace hbal

@@ -143,6 +143,17 @@ void AddGeomCandidates(const mjModel* m, const mjData* d, int geom,
   }
 }
 
+// the candidates of every collision geom (contype or conaffinity non-zero) of the body
+void AddBodyCandidates(const mjModel* m, const mjData* d, int body,
+                       std::vector<ContactAnchor>* candidates) {
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] != body || (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0)) {
+      continue;
+    }
+    AddGeomCandidates(m, d, g, candidates);
+  }
+}
+
 // the candidates within the tolerance of the lowest, one per floor position, their hull ordered
 // from the body's x axis; the surface's anchors and points
 void ReduceToPolygon(const mjModel* m, const mjData* d, int body,
@@ -267,12 +278,7 @@ ContactSurface FindContactSurface(const mjModel* m, const mjData* d, int body,
     ReduceToPolygon(m, d, body, candidates, false, &surface);
     return surface;
   }
-  for (int g = 0; g < m->ngeom; ++g) {
-    if (m->geom_bodyid[g] != body || (m->geom_contype[g] == 0 && m->geom_conaffinity[g] == 0)) {
-      continue;
-    }
-    AddGeomCandidates(m, d, g, &candidates);
-  }
+  AddBodyCandidates(m, d, body, &candidates);
   if (candidates.empty()) {
     throw Error("contact body '" + BodyName(m, body) +
                 "' has no collision geom (contype or conaffinity non-zero) to define its sole: "
@@ -280,6 +286,14 @@ ContactSurface FindContactSurface(const mjModel* m, const mjData* d, int body,
   }
   ReduceToPolygon(m, d, body, candidates, true, &surface);
   return surface;
+}
+
+std::vector<Eigen::Vector3d> SoleCandidatePoints(const mjModel* m, const mjData* d, int body) {
+  std::vector<ContactAnchor> candidates;
+  AddBodyCandidates(m, d, body, &candidates);
+  std::vector<Eigen::Vector3d> points;
+  for (const ContactAnchor& anchor : candidates) points.push_back(AnchorPoint(m, d, anchor));
+  return points;
 }
 
 std::vector<ContactSurface> FindContactSurfaces(const mjModel* m, const mjData* d,

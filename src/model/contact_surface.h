@@ -76,6 +76,10 @@ struct ContactSurface {
 ContactSurface FindContactSurface(const mjModel* m, const mjData* d, int body,
                                   const ContactSurfaceOptions& options = {});
 
+// the points of a body's collision geoms that can be lowest along +z (the candidates above, all
+// of them), world frame, at the kinematics in d; empty for a body without collision geoms
+std::vector<Eigen::Vector3d> SoleCandidatePoints(const mjModel* m, const mjData* d, int body);
+
 // the surfaces of bodies at the kinematics in d, from their geoms
 std::vector<ContactSurface> FindContactSurfaces(const mjModel* m, const mjData* d,
                                                 const std::vector<int>& bodies);

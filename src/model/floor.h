@@ -4,6 +4,7 @@
 #define HBAL_MODEL_FLOOR_H_
 
 #include <string>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
@@ -27,6 +28,7 @@ std::string FloorWrapperXml(const std::string& robot_file_name);
 struct LoadedRobot {
   Robot robot;
   bool floor_added = false;
+  std::vector<std::string> motors_made;  // the servos made motors (model/actuators.h), by name
 };
 
 // the robot of an mjcf file, with a floor added when mode is auto and it has none. the wrapper

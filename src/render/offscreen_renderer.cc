@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -62,12 +63,47 @@ FrameScene::FrameScene(const mjModel* m) {
 
 FrameScene::~FrameScene() { mjv_freeScene(&scn_); }
 
+mjvCamera SideView(const mjModel* m) {
+  mjvCamera cam;
+  mjv_defaultCamera(&cam);
+  int base = -1;
+  for (int j = 0; j < m->njnt && base < 0; ++j) {
+    if (m->jnt_type[j] == mjJNT_FREE) base = m->jnt_bodyid[j];
+  }
+  if (base < 0) {
+    mjv_defaultFreeCamera(m, &cam);
+    return cam;
+  }
+  // the height of the base's subtree at qpos0
+  std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m), mj_deleteData);
+  if (!d) throw Error("renderer: mujoco could not allocate mjData");
+  mj_kinematics(m, d.get());
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (int g = 0; g < m->ngeom; ++g) {
+    int b = m->geom_bodyid[g];
+    while (b > 0 && b != base) b = m->body_parentid[b];
+    if (b != base || m->geom_type[g] == mjGEOM_PLANE) continue;
+    low = std::min(low, d->geom_xpos[3 * g + 2] - m->geom_rbound[g]);
+    high = std::max(high, d->geom_xpos[3 * g + 2] + m->geom_rbound[g]);
+  }
+  const double height = high > low ? high - low : m->stat.extent;
+  cam.type = mjCAMERA_TRACKING;
+  cam.trackbodyid = base;
+  cam.azimuth = 90;
+  cam.elevation = -10;
+  cam.distance = 2 * height;
+  return cam;
+}
+
 SceneBuilder::SceneBuilder(const mjModel* m, const std::string& camera) : model_(m) {
   mjv_defaultCamera(&cam_);
-  if (camera == "free") {
+  const bool side = camera.empty() && mj_name2id(m, mjOBJ_CAMERA, "side") >= 0;
+  if (camera.empty() && !side) {
+    cam_ = SideView(m);
+  } else if (camera == "free") {
     mjv_defaultFreeCamera(m, &cam_);
   } else {
-    const int id = mj_name2id(m, mjOBJ_CAMERA, camera.c_str());
+    const int id = mj_name2id(m, mjOBJ_CAMERA, side ? "side" : camera.c_str());
     if (id < 0) {
       std::vector<std::string> valid = OffscreenRenderer::CameraNames(m);
       valid.push_back("free");
@@ -84,6 +120,9 @@ void SceneBuilder::Update(const mjData* d, const Overlay& overlay, FrameScene* f
   // mujoco 2.2 takes a non-const mjData, option and camera here but only reads the first two;
   // the camera is copied so that builders stay const (a free camera is updated in place)
   mjvCamera cam = cam_;
+  // a tracking camera looks at its body's subtree com (mujoco 2.2 moves its lookat a fifth of
+  // the way there per update, mujoco 3 all of it: from there both are the com)
+  if (cam.type == mjCAMERA_TRACKING) mju_copy3(cam.lookat, d->subtree_com + 3 * cam.trackbodyid);
   mjvOption opt = opt_;
   mjv_updateScene(model_, const_cast<mjData*>(d), &opt, nullptr, &cam, mjCAT_ALL, scn);
   for (const Arrow& push : overlay.pushes) AddArrow(push, scn);

@@ -33,12 +33,20 @@ class FrameScene {
   std::string text_;  // drawn over the scene, top left
 };
 
+// a side view of the robot for a model with no camera named "side": a tracking camera on the
+// first free joint's body (its subtree's com) from the robot's left (−y, looking along +y),
+// 10° from above, twice the robot's height away (its collision and visual geoms at qpos0);
+// mujoco's free camera for a model without a free joint
+mjvCamera SideView(const mjModel* m);
+
 // the cpu half: a camera and mujoco's default visual options for a model. Update reads only
 // the model and the state, so it may run beside a renderer drawing another scene
 class SceneBuilder {
  public:
   // camera: a named mjcf camera, or "free" (before any mjcf camera of that name) for
-  // mujoco's default free camera at the model centre; throws Error listing the valid names
+  // mujoco's default free camera at the model centre, or "" for the model's camera "side" or,
+  // a model without one, a side view made from the model (SideView); throws Error listing the
+  // valid names
   SceneBuilder(const mjModel* m, const std::string& camera);
 
   // d must belong to the model and be after mj_forward (mj_contactForce needs the solver's
@@ -46,6 +54,7 @@ class SceneBuilder {
   void Update(const mjData* d, const Overlay& overlay, FrameScene* frame) const;
 
   const mjModel* model() const { return model_; }
+  const mjvCamera& camera() const { return cam_; }
 
  private:
   const mjModel* model_;

@@ -39,6 +39,27 @@ FootForces MeasureFootForces(const mjModel* m, const mjData* d, const std::vecto
   return out;
 }
 
+void RecordTorqueBounds(const mjModel* m, const ActuatorBounds& bounds, const Eigen::VectorXd& tau,
+                        double time, double dt, std::vector<TorqueBoundEvent>* events) {
+  for (int i = 0; i < tau.size() && i < bounds.upper.size(); ++i) {
+    for (const bool upper : {true, false}) {
+      const double bound = upper ? bounds.upper[i] : bounds.lower[i];
+      if (!std::isfinite(bound)) continue;
+      const double tolerance = 1e-6 * std::max(1.0, std::abs(bound));
+      if (upper ? tau[i] < bound - tolerance : tau[i] > bound + tolerance) continue;
+      const std::string actuator = ObjectName(m, mjOBJ_ACTUATOR, i, "actuator");
+      auto it = std::find_if(events->begin(), events->end(), [&](const TorqueBoundEvent& e) {
+        return e.actuator == actuator && e.upper == upper;
+      });
+      if (it == events->end()) {
+        events->push_back({actuator, upper, bound, time, 0});
+        it = events->end() - 1;
+      }
+      it->seconds += dt;
+    }
+  }
+}
+
 void RecordJointLimits(const mjModel* m, const mjData* d, double time, double dt,
                        std::vector<JointLimitEvent>* events) {
   for (int i = 0; i < d->nefc; ++i) {

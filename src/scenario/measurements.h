@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <mujoco/mujoco.h>
 
+#include "model/actuators.h"
 #include "model/contact_surface.h"
 #include "model/robot.h"
 #include "scenario/scenario.h"
@@ -39,6 +40,21 @@ struct JointLimitEvent {
   double seconds = 0;     // s at the limit, in all
   double max_torque = 0;  // N·m, the largest torque the limit applied
 };
+
+// an actuator whose force reached a bound of the model's (model/actuators.h) while the
+// controller ran: the torque optimisation held it there
+struct TorqueBoundEvent {
+  std::string actuator;
+  bool upper = true;      // the upper bound, else the lower
+  double bound = 0;       // its value (actuator_force units: N·m for a motor of gear 1)
+  double first_time = 0;  // s
+  double seconds = 0;     // s at the bound, in all
+};
+
+// adds the actuators of tau at a bound (within 1e-6 of it, relative to max(1, |bound|): the
+// qp's own tolerance on its bounds) to `events`, one per actuator and side in the order reached
+void RecordTorqueBounds(const mjModel* m, const ActuatorBounds& bounds, const Eigen::VectorXd& tau,
+                        double time, double dt, std::vector<TorqueBoundEvent>* events);
 
 // adds the joint-limit constraints active in d (after mj_step2 of the state at `time`) to
 // `events`, one per joint in the order they are first reached

@@ -10,18 +10,16 @@ namespace hbal {
 Eigen::VectorXd ResolvePose(Robot& robot, const PoseRef& pose,
                             const std::vector<std::string>& contacts,
                             const std::vector<std::pair<std::string, Eigen::VectorXd>>& earlier,
-                            const RoleNames& roles) {
+                            const StandOptions& stand) {
   const std::string& from = pose.generated ? pose.spec.from : pose.keyframe;
   Eigen::VectorXd start;
   // a keyframe named stand is the model's own: it wins over the generated pose
   if (from == kStandPoseName && mj_name2id(robot.model(), mjOBJ_KEY, kStandPoseName) < 0) {
-    StandOptions stand;
-    stand.roles = roles;
     start = FindStandPose(robot, robot.BodyIds(contacts), stand).qpos;
   }
   if (!pose.generated) return start.size() ? start : robot.PoseQpos(pose.keyframe);
   PoseSpec spec = pose.spec;
-  spec.roles = roles;
+  spec.roles = stand.roles;
   if (start.size()) spec.from_qpos = start;
   for (const auto& [name, qpos] : earlier) {
     if (name == spec.from) spec.from_qpos = qpos;

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include "model/pose/robot_roles.h"
+#include "model/pose/stand_pose.h"
 #include "model/robot.h"
 #include "scenario/scenario.h"
 
@@ -18,11 +19,12 @@ namespace hbal {
 // a keyframe, the stand pose ("stand": model/stand_pose.h, on the contacts), or a pose
 // generated with the contacts fixed, from one of those or from the nominal pose of an earlier
 // controller (`earlier`: their names and poses). a contact body the spec shifts is not fixed:
-// it is placed. roles: the robot's torso and knees where its rules do not find them
+// it is placed. stand: the robot's torso and knees where its rules do not find them, and the
+// keyframe the stand pose starts from (its knee bend is the default)
 Eigen::VectorXd ResolvePose(Robot& robot, const PoseRef& pose,
                             const std::vector<std::string>& contacts,
                             const std::vector<std::pair<std::string, Eigen::VectorXd>>& earlier,
-                            const RoleNames& roles = {});
+                            const StandOptions& stand = {});
 
 }  // namespace hbal
 

@@ -65,6 +65,8 @@ struct StepView {
   const CapturePoint& capture;           // against the controller's soles
   const FootForces& forces;              // on setup.foot_list
   const std::vector<PushArrow>& pushes;  // the pushes acting
+  // per contact body of the running controller, its sole's normal in its frame (run_setup.h)
+  const std::vector<Eigen::Vector3d>& sole_up;
 };
 
 // a switch of controller, the new one to run from the next step
@@ -83,9 +85,20 @@ struct RunEnd {
   const FootForces& forces;  // the last step's
 };
 
-// rad: the tilt of a body's z axis from the vertical (a sole's from the floor), at d's kinematics
-inline double SoleTilt(const mjData* d, int body) {
-  return std::acos(std::clamp(d->xmat[9 * body + 8], -1.0, 1.0));
+// rad: the tilt of a sole from the floor at d's kinematics: of `up`, its normal in the body's
+// frame (the body's z axis for a sole drawn level in it), from the vertical
+inline double SoleTilt(const mjData* d, int body, const Eigen::Vector3d& up) {
+  const double* z = d->xmat + 9 * body + 6;  // the world's z in the body's frame (row 3)
+  if (up.x() == 0 && up.y() == 0 && up.z() == 1) return std::acos(std::clamp(z[2], -1.0, 1.0));
+  return std::acos(std::clamp(z[0] * up.x() + z[1] * up.y() + z[2] * up.z(), -1.0, 1.0));
+}
+// the largest tilt of the running controller's soles in s
+inline double MaxSoleTilt(const StepView& s) {
+  double tilt = 0;
+  for (size_t i = 0; i < s.model.contact_bodies.size(); ++i) {
+    tilt = std::max(tilt, SoleTilt(s.d, s.model.contact_bodies[i], s.sole_up[i]));
+  }
+  return tilt;
 }
 
 class Recorder {

@@ -71,6 +71,9 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   json["fall_time"] = result.fell ? nlohmann::json(result.fall_time) : nlohmann::json(nullptr);
   json["fall_reason"] = result.fall_reason;
   json["duration"] = scenario.duration;
+  // a controller that names no contacts stands on the model's feet, found from its tree
+  json["contacts_found"] = nullptr;
+  if (!result.contacts_found.empty()) json["contacts_found"] = result.contacts_found;
   json["simulated"] = result.simulated;
   json["expectations"] = nlohmann::json::array();
   for (const ExpectationResult& e : expectations) {

@@ -112,6 +112,48 @@ class JointLimits : public Measurement {
   }
 };
 
+// the actuators the controllers held at a bound of the model's, and the servos made motors
+class TorqueBoundRecorder : public Recorder {
+ public:
+  void Start(const RunStart& start, RunResult* result) override {
+    bounds_ = ReadActuatorBounds(start.m);
+    result->bounded_actuators = bounds_.Count();
+    result->motors_made = start.setup.motors_made;
+  }
+  void Control(const ControlView& period, RunResult* result) override {
+    if (period.controlled && result->bounded_actuators > 0) {
+      RecordTorqueBounds(period.m, bounds_, period.control.tau, period.time, period.dt,
+                         &result->torque_bounds);
+    }
+  }
+
+ private:
+  ActuatorBounds bounds_;
+};
+
+class TorqueBounds : public Measurement {
+ public:
+  std::unique_ptr<Recorder> MakeRecorder() const override {
+    return std::make_unique<TorqueBoundRecorder>();
+  }
+  void Summarise(const Scenario& scenario, const RunResult& result,
+                 nlohmann::json* summary) const override {
+    nlohmann::json active = nlohmann::json::array();
+    for (const TorqueBoundEvent& e : result.torque_bounds) {
+      active.push_back({{"actuator", e.actuator},
+                        {"bound", e.upper ? "upper" : "lower"},
+                        {"value", e.bound},
+                        {"first_time", RoundedSeconds(e.first_time)},
+                        {"seconds", RoundedSeconds(e.seconds)}});
+    }
+    (*summary)["actuators"] = {
+        {"mode", scenario.actuators == ActuatorMode::kTorque ? "torque" : "model"},
+        {"motors_made", result.motors_made},
+        {"bounded", result.bounded_actuators},
+        {"bounds_active", active}};
+  }
+};
+
 // the largest |τ| the controllers applied, its actuator and when
 class TorqueRecorder : public Recorder {
  public:
@@ -224,6 +266,7 @@ const std::vector<std::unique_ptr<Measurement>>& RunMeasurements() {
     list.push_back(std::make_unique<Timing>());
     list.push_back(std::make_unique<JointLimits>());
     list.push_back(std::make_unique<TorqueMax>());
+    list.push_back(std::make_unique<TorqueBounds>());
     list.push_back(std::make_unique<PushBoundsMeasurement>());
     return list;
   }();

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 
+#include "model/actuators.h"
+#include "model/contact_bodies.h"
 #include "model/equality_constraints.h"
 #include "model/floor.h"
 #include "model/floor_contact.h"
 #include "model/kinematics.h"
 #include "model/util/error.h"
+#include "model/util/names.h"
 #include "qp/qp_backends.h"
 #include "scenario/poses.h"
 
@@ -20,6 +23,9 @@ LoadedRobot LoadScenarioRobot(const Scenario& scenario, const LoadOptions& optio
                   Robot::FromXml(scenario.robot_xml, scenario.robot, "robot.xml", options),
                   false};
     CheckEqualityConstraints(loaded.robot.model(), scenario.robot);
+    if (scenario.actuators == ActuatorMode::kTorque) {
+      loaded.motors_made = ConvertServosToMotors(loaded.robot.mutable_model());
+    }
     return loaded;
   } catch (const Error& e) {
     throw Error(scenario.path + ": robot: " + e.what());
@@ -27,6 +33,34 @@ LoadedRobot LoadScenarioRobot(const Scenario& scenario, const LoadOptions& optio
 }
 
 namespace {
+
+StandOptions StandOf(const Scenario& scenario) {
+  StandOptions stand;
+  stand.roles = scenario.roles;
+  stand.from = scenario.stand_from;
+  return stand;
+}
+
+// the model's feet at its reference pose qpos0, for the controllers that name no contacts
+void FindFeet(RunSetup* setup) {
+  std::string how;
+  setup->found_contacts = NamedOrFoundContacts(setup->robot, {}, &how);
+  setup->contacts_found = JoinNames(setup->found_contacts) + ": " + how;
+}
+
+// each contact body's sole normal in its frame: the world's z at the model's nominal pose, where
+// its soles are flat; the body's z axis itself when within 1e-12 of it (a sole drawn level
+// keeps the tilt's own numbers)
+std::vector<Eigen::Vector3d> SoleNormals(Robot& robot, const ReducedModel& model) {
+  SetKinematics(robot.model(), robot.data(), model.qpos0);
+  std::vector<Eigen::Vector3d> normals;
+  for (int body : model.contact_bodies) {
+    Eigen::Vector3d up = Eigen::Map<const Eigen::Vector3d>(robot.data()->xmat + 9 * body + 6);
+    if ((up - Eigen::Vector3d::UnitZ()).norm() < 1e-12) up = Eigen::Vector3d::UnitZ();
+    normals.push_back(up);
+  }
+  return normals;
+}
 
 // the whole robot's com at a pose (on the robot's scratch data)
 Eigen::Vector3d NominalCom(Robot& robot, const Eigen::VectorXd& qpos) {
@@ -42,13 +76,18 @@ void BuildControllers(const Scenario& scenario, RunSetup* setup) {
   std::vector<std::pair<std::string, Eigen::VectorXd>> poses;  // earlier nominal poses
   for (const ControllerSpec& spec : scenario.controllers) {
     try {
+      // contacts: left out, the model's feet (model/contact_bodies.h), found once
+      if (spec.contacts.empty() && setup->contacts_found.empty()) FindFeet(setup);
+      const std::vector<std::string>& contacts =
+          spec.contacts.empty() ? setup->found_contacts : spec.contacts;
+      setup->contact_names.push_back(contacts);
       DeriveOptions options;
-      options.contacts = spec.contacts;
+      options.contacts = contacts;
       options.order = spec.order;
       options.method = spec.method == "analytic" ? TermsMethod::kAnalytic : TermsMethod::kSampled;
       options.sampling = spec.sampling;
-      Eigen::VectorXd nominal = ResolvePose(robot, spec.nominal_pose, spec.contacts, poses,
-                                            scenario.roles);
+      Eigen::VectorXd nominal = ResolvePose(robot, spec.nominal_pose, contacts, poses,
+                                            StandOf(scenario));
       setup->models.push_back(DeriveReducedModel(robot, nominal, options));
       poses.emplace_back(spec.name, nominal);
       setup->controllers.emplace_back(robot, setup->models.back(), spec.parameters,
@@ -58,6 +97,7 @@ void BuildControllers(const Scenario& scenario, RunSetup* setup) {
     }
     setup->nominal_coms.push_back(NominalCom(robot, setup->models.back().qpos0));
     setup->contact_sets.push_back(setup->models.back().contact_bodies);
+    setup->sole_up.push_back(SoleNormals(robot, setup->models.back()));
     for (int body : setup->contact_sets.back()) setup->feet.insert(body);
     setup->k_max = std::max(setup->k_max, setup->models.back().k);
   }
@@ -86,7 +126,7 @@ void ResolveBodies(const Scenario& scenario, RunSetup* setup) {
 void ResolveInitialPose(const Scenario& scenario, RunSetup* setup) {
   try {
     setup->initial_qpos = ResolvePose(setup->robot, scenario.initial_pose,
-                                      scenario.controllers[0].contacts, {}, scenario.roles);
+                                      setup->contact_names[0], {}, StandOf(scenario));
   } catch (const Error& e) {
     FailAt(scenario, std::max(1, scenario.initial_pose.line),
            std::string("initial_pose: ") + e.what());
@@ -117,6 +157,7 @@ RunSetup BuildRunSetup(const Scenario& scenario,
   LoadedRobot loaded = LoadScenarioRobot(scenario, options);
   RunSetup setup(std::move(loaded.robot));
   setup.floor_added = loaded.floor_added;
+  setup.motors_made = loaded.motors_made;
   if (on_robot_loaded) on_robot_loaded(setup.floor_added);
   const mjModel* m = setup.robot.model();
   if (m->njnt == 0 || m->jnt_type[0] != mjJNT_FREE) {

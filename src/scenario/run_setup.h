@@ -26,10 +26,19 @@ struct RunSetup {
 
   Robot robot;
   bool floor_added = false;                    // the model had none (model/floor.h)
+  std::vector<std::string> motors_made;        // servos made motors (actuators: torque)
   int root_body = -1;                          // the free joint's body
   std::vector<ReducedModel> models;            // one per controller, in order
   std::vector<BalanceController> controllers;  // on those models
   std::vector<std::vector<int>> contact_sets;  // each controller's contact bodies
+  std::vector<std::vector<std::string>> contact_names;  // the same by name
+  // per controller, per contact body: its sole's normal in the body's frame at the nominal
+  // pose, where the sole is flat (the body's z axis, exactly, for a sole drawn level in it)
+  std::vector<std::vector<Eigen::Vector3d>> sole_up;
+  // the model's feet when a controller names no contacts (model/contact_bodies.h), and what
+  // found them ("left_foot, right_foot: the lowest body ..."; empty when every one names its)
+  std::vector<std::string> found_contacts;
+  std::string contacts_found;
   std::set<int> feet;                          // every controller's contact bodies
   std::vector<int> foot_list;                  // the same, in id order
   std::vector<int> push_bodies;                // one per push

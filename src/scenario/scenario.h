@@ -14,6 +14,7 @@
 
 #include "control/control_defaults.h"
 #include "model/design/humanoid_design.h"
+#include "model/actuators.h"
 #include "model/floor.h"
 #include "model/pose/pose_ik.h"
 #include "model/pose/robot_roles.h"
@@ -44,7 +45,9 @@ constexpr int kMaxSamples = 10000;
 struct ControllerSpec {
   std::string name = "balance";
   PoseRef nominal_pose;                    // θ₀ of the model and θ_ref of eq. (31)
-  std::vector<std::string> contacts = {"left_foot", "right_foot"};
+  // the contact bodies, 6 constraints each; empty: the model's feet, found from its tree
+  // (model/contact_bodies.h)
+  std::vector<std::string> contacts;
   int order = 5;                           // k
   std::string method = "sampled";          // how Ĝ, Ĉ are computed
   std::string solver = "active_set";       // torque optimisation backend (control/qp_backends.h)
@@ -98,7 +101,10 @@ struct RenderSpec {
   int width = 640, height = 480;
   bool video = true;
   int fps = 30;
-  std::string camera = "side";
+  // a camera of the model; empty: its camera "side", or a side view made from the model for one
+  // without (render/offscreen_renderer.h: SideView)
+  std::string camera;
+  int camera_line = 0;  // where the scenario names it, for the error of an unknown camera
 };
 
 struct Scenario {
@@ -113,6 +119,10 @@ struct Scenario {
   // the model has none (model/floor.h), and the roles its rules would not find
   FloorMode floor = FloorMode::kAuto;
   RoleNames roles;
+  std::string stand_from;  // robot: {stand_from: KEYFRAME}: the stand pose starts there (qpos0)
+  // actuators: model (as the model has them; a torque controller needs motors) or torque (its
+  // position and velocity servos made motors, model/actuators.h)
+  ActuatorMode actuators = ActuatorMode::kModel;
   double duration = 3.0;
   PoseRef initial_pose;  // generated poses fix the first controller's contacts
   std::vector<ControllerSpec> controllers;

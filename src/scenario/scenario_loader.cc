@@ -174,8 +174,10 @@ ControllerSpec ReadController(const YAML::Node& node, const std::string& file) {
   if (r.Has("nominal_pose")) {
     spec.nominal_pose = ReadPose(r.Get("nominal_pose"), file, "nominal_pose");
   }
-  if (r.Has("contacts")) spec.contacts = r.Strings(r.Get("contacts"), "contacts");
-  if (spec.contacts.empty()) r.Fail(node, "'contacts' must name at least one body");
+  if (r.Has("contacts")) {
+    spec.contacts = r.Strings(r.Get("contacts"), "contacts");
+    if (spec.contacts.empty()) r.Fail(r.Get("contacts"), "'contacts' must name at least one body");
+  }
   r.ReadInt("order", &spec.order);
   if (spec.order < 1) r.Fail(r.Get("order"), "'order' must be at least 1");
   r.ReadString("method", &spec.method);
@@ -303,6 +305,10 @@ RenderSpec ReadRender(const YAML::Node& node, const std::string& file) {
   r.ReadInt("fps", &render.fps);
   if (render.fps != 30 && render.fps != 60) r.Fail(r.Get("fps"), "'fps' must be 30 or 60");
   r.ReadString("camera", &render.camera);
+  if (r.Has("camera")) {
+    render.camera_line = r.Get("camera").Mark().line + 1;
+    if (render.camera.empty()) r.Fail(r.Get("camera"), "'camera' must name a camera");
+  }
   r.RejectUnknownKeys();
   return render;
 }
@@ -328,8 +334,10 @@ void ReadRobot(const YAML::Node& robot, const std::string& path, Scenario* scena
     return;
   }
   MapReader r(robot, path,
-              "'robot' (a file name, {file: ..., floor:, torso:, knees:} or {generate: {...}})");
+              "'robot' (a file name, {file: ..., floor:, torso:, knees:, stand_from:} or "
+              "{generate: {...}})");
   r.ReadString("torso", &scenario->roles.torso);
+  r.ReadString("stand_from", &scenario->stand_from);
   if (r.Has("knees")) scenario->roles.knees = r.Strings(r.Get("knees"), "knees");
   if (r.Has("floor")) {
     const YAML::Node floor = r.Get("floor");
@@ -421,6 +429,15 @@ Scenario ReadScenario(const YAML::Node& root, const std::string& path) {
   if (r.Has("switching")) scenario.switching = ReadSwitching(r.Get("switching"), path);
   if (r.Has("expect")) scenario.expect = ReadExpectations(r.Get("expect"), path);
   if (r.Has("render")) scenario.render = ReadRender(r.Get("render"), path);
+  if (r.Has("actuators")) {
+    const YAML::Node actuators = r.Get("actuators");
+    const std::string mode = actuators.IsScalar() ? actuators.as<std::string>() : "";
+    if (mode != "model" && mode != "torque") {
+      r.Fail(actuators, "'actuators' must be model (as the model has them) or torque (its "
+                        "position and velocity servos made motors)");
+    }
+    scenario.actuators = mode == "torque" ? ActuatorMode::kTorque : ActuatorMode::kModel;
+  }
   r.ReadPositive("fall_height_fraction", &scenario.fall_height_fraction);
   r.ReadNonNegative("solver_check", &scenario.solver_check);
   if (scenario.fall_height_fraction >= 1) {

@@ -10,6 +10,7 @@
 #include "control/balance_controller.h"
 #include "control/reduced_simulation.h"
 #include "control/stopwatch.h"
+#include "model/actuators.h"
 #include "model/robot.h"
 #include "model/support_polygon.h"
 #include "model/tangent.h"
@@ -89,6 +90,7 @@ class Loop {
     result_.timestep = dt_;
     result_.models = setup.models;
     result_.solver = scenario.controllers[0].solver;
+    result_.contacts_found = setup.contacts_found;
     const Eigen::VectorXd& initial = setup.initial_qpos;
     // (on the robot's own scratch data: the set-up is done with it)
     result_.capture_omega =
@@ -131,7 +133,7 @@ class Loop {
       PassiveStep(m_, d_, *model_, &passive_, &control_);
     }
     if (checked && !callbacks_.qp_log) controller_->set_qp_log(nullptr);
-    mju_copy(d_->ctrl, control_.tau.data(), m_->nu);
+    SetMotorForces(m_, control_.tau, d_);
     arrows_ = ApplyPushes(m_, d_, scenario_.pushes, setup_.push_bodies, time_);
     const auto step2_start = std::chrono::steady_clock::now();
     mj_step2(m_, d_);
@@ -166,7 +168,8 @@ class Loop {
                                    &capture_surfaces_);
     forces_ = MeasureFootForces(m_, d_, setup_.foot_list);
     return {step,    time_,   dt_,      m_,         d_,       qpos_,   controlled_,
-            active_, *model_, control_, q_reduced_, capture_, forces_, arrows_};
+            active_, *model_, control_, q_reduced_, capture_, forces_, arrows_,
+            setup_.sole_up[active_]};
   }
 
   // whether the robot fell at the state measured (false: the simulation diverged, the run

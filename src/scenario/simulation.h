@@ -80,9 +80,15 @@ struct RunResult {
   // controller: mpc: its qps, those that gave −K x̂, and those with a limit active (u* ≠ −K x̂)
   int mpc_solves = 0, mpc_fallbacks = 0, mpc_constrained = 0;
   std::string solver;  // the torque optimisation backend
+  std::string contacts_found;  // the feet found when a controller named none, and how
   std::vector<ReducedModel> models;  // one per controller
   std::vector<SwitchEvent> switches;  // in order
   std::vector<JointLimitEvent> joint_limits;  // reached while controlled, in order
+  // the model's bounds on the actuators' forces (model/actuators.h): how many actuators have
+  // one, those the controllers held at one (in order), the servos made motors
+  int bounded_actuators = 0;
+  std::vector<TorqueBoundEvent> torque_bounds;
+  std::vector<std::string> motors_made;
   // the largest |τ| the controllers applied (before a fall), its actuator and when
   double torque_max = 0;
   std::string torque_max_actuator;

@@ -149,10 +149,17 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
   std::unique_ptr<ScenarioRecorder> recorder;
   if (request.render) {
     render_robot = std::make_unique<Robot>(LoadScenarioRobot(scenario).robot);
-    recorder = std::make_unique<ScenarioRecorder>(
-        render_robot->model(), scenario.render, outcome.out,
-        render_robot->model()->opt.timestep,
-        [&folder](const std::string& path) { folder.List({path}); });
+    try {
+      recorder = std::make_unique<ScenarioRecorder>(
+          render_robot->model(), scenario.render, outcome.out,
+          render_robot->model()->opt.timestep,
+          [&folder](const std::string& path) { folder.List({path}); });
+    } catch (const Error& e) {
+      // an unknown camera: where the scenario names it
+      if (scenario.render.camera_line == 0) throw;
+      throw Error(scenario.path + ":" + std::to_string(scenario.render.camera_line) + ": render: " +
+                  e.what());
+    }
     callbacks.on_step = [&](double time, const mjModel* m, const mjData* d,
                             const std::vector<PushArrow>& pushes) {
       recorder->OnStep(time, m, d, pushes);

@@ -115,15 +115,23 @@ expect_error "info contact body off the floor" "--contacts at pose upright: cont
   "$hbal" info "$model" --pose upright --contacts chest
 expect_error "derive contact body off the floor" "contact body 'chest' is 0.980 m above the floor" \
   "$hbal" derive "$model" --pose upright --contacts chest -k 2 -o "$work/m.json"
-expect_error "push without contacts" "info: --push needs --contacts" "$hbal" info "$model" --push chest
+# a model in which no two feet can be found (one leg): what needs contacts says how to name them
+cat > "$in/one_leg.xml" <<'XML'
+<mujoco><worldbody><geom type="plane" size="5 5 0.1"/>
+  <body name="hopper" pos="0 0 0.6"><freejoint/><geom type="capsule" size="0.05" fromto="0 0 0 0 0 0.3"/>
+    <body name="leg"><joint name="knee" axis="0 1 0"/><geom type="capsule" size="0.04" fromto="0 0 0 0 0 -0.5"/></body>
+  </body></worldbody><actuator><motor joint="knee"/></actuator></mujoco>
+XML
+expect_error "push without feet" "cannot tell the feet: 1 bodies reach within 3 cm" \
+  "$hbal" info "$in/one_leg.xml" --push hopper
 expect_error "push unknown body" "unknown body 'chestt'" \
   "$hbal" info "$model" --contacts $feet --push chestt
 expect_error "push zero direction" "the push direction must be a non-zero horizontal vector" \
   "$hbal" info "$model" --contacts $feet --push chest --push-direction 0,0
 expect_error "push nan duration" "--push-duration must be a positive number of seconds, not nan" \
   "$hbal" info "$model" --contacts $feet --push chest --push-duration nan
-expect_error "ik target without contacts" "a pose ik target needs --contacts" \
-  "$hbal" info "$model" --com-shift 0,0.11,0
+expect_error "ik target without feet" "name the contact bodies with --contacts A,B" \
+  "$hbal" info "$in/one_leg.xml" --com-shift 0,0.11,0
 expect_error "ik target out of reach" "com_shift [0, 0.5, 0] cannot be reached with left_foot, right_foot fixed" \
   "$hbal" info "$model" --contacts $feet --pose upright --com-shift 0,0.5,0
 expect_error "push com off one sole" "no tip bound for --push chest: the com is outside the support polygon of left_foot" \

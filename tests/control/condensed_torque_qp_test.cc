@@ -75,15 +75,25 @@ TEST(CondensedTorqueQpTest, AgreesWithTheFullFormulationOnAPush) {
   }
 }
 
-TEST(CondensedTorqueQpTest, TorqueLimitsUseTheFullFormulation) {
+TEST(CondensedTorqueQpTest, TorqueLimitsPastTheCondensedAnswerUseTheFullFormulation) {
+  // |τ| ≤ 40 N·m, which the 200 N push's ankles need more than at some steps (118 N·m at most
+  // unbounded): those steps solve the full qp, which has the bound; the others keep the
+  // condensed answer, which is within it. every logged τ is within the bound
   ControlParameters parameters;
-  parameters.torque_limit = 1000;
+  parameters.torque_limit = 40;
   const std::vector<LoggedQp> log = RecordPush(parameters);
   ASSERT_EQ(log.size(), 300u);
+  int full = 0, condensed = 0;
   for (const LoggedQp& logged : log) {
-    EXPECT_EQ(logged.solved.variables(), logged.qp.variables());
-    EXPECT_EQ(logged.solution.status, QpStatus::kSolved);
+    ASSERT_EQ(logged.solution.status, QpStatus::kSolved);
+    const bool is_full = logged.solved.variables() == logged.qp.variables();
+    (is_full ? full : condensed)++;
+    const int n = logged.qp.A_eq.cols() - 32 - 24;  // x = (θ̈, τ 32, f 24)
+    // (the qp's own τ, within its backend's 1e-9 relative of the bound)
+    EXPECT_LE(logged.solution.x.segment(n, 32).cwiseAbs().maxCoeff(), 40.0 * (1 + 1e-9));
   }
+  EXPECT_GT(full, 0);
+  EXPECT_GT(condensed, 0);
 }
 
 TEST(CondensedTorqueQpTest, ANewInputMapIsTakenAtOnce) {

@@ -8,6 +8,7 @@
 #include "model/constrained_dynamics.h"
 #include "model/contact_surface.h"
 #include "model/robot.h"
+#include "qp/active_set_qp_solver.h"
 #include "qp/ipopt_qp_solver.h"
 #include "reduction/reduced_model.h"
 #include "test_paths.h"
@@ -29,14 +30,15 @@ class TorqueOptimizationTest : public ::testing::Test {
 
   // the problem at (qpos, qvel) with the given u* and θ̈*
   TorqueSolution Solve(const VectorXd& qpos, const VectorXd& qvel, const VectorXd& u_star,
-                       const VectorXd& qacc_star, QuadraticProgram* qp = nullptr) {
+                       const VectorXd& qacc_star, QuadraticProgram* qp = nullptr,
+                       const TorqueWeights& weights = {},
+                       std::unique_ptr<QpSolver> solver = std::make_unique<IpoptQpSolver>()) {
     mjData* d = robot_.data();
     dynamics_ = ComputeConstrainedDynamics(robot_.model(), d, qpos, qvel, bodies_);
     const std::vector<ContactSurface> soles = FindContactSurfaces(robot_.model(), d, bodies_);
     TorqueProblemTerms terms{&dynamics_, ContactPointJacobian(robot_.model(), d, soles), u_star,
                              qacc_star, VectorXd::Constant(2, 1e-3), ContactPointCounts(soles)};
-    TorqueOptimizer optimizer(model_.input_map, model_.tau0, TorqueWeights{},
-                              std::make_unique<IpoptQpSolver>());
+    TorqueOptimizer optimizer(model_.input_map, model_.tau0, weights, std::move(solver));
     if (qp) *qp = optimizer.Formulate(terms);
     corner_jacobian_ = terms.corner_jacobian;
     return optimizer.Solve(terms);
@@ -118,6 +120,50 @@ TEST_F(TorqueOptimizationTest, ReducedInputFollowsASmallDemand) {
   ExpectPhysical(s);
   const VectorXd u = model_.input_map * (s.tau - model_.tau0);
   EXPECT_GT(u.dot(u_star) / (u.norm() * u_star.norm()), 0.9);
+}
+
+TEST_F(TorqueOptimizationTest, TorqueBoundsHoldAndGiveTheBoundedMinimiser) {
+  // a lean forward demand whose unbounded answer takes every ankle pitch past 40 % of its
+  // torque: bounded there (and every actuator to ±200 N·m), each backend keeps the bounds and
+  // both give the bounded problem's minimiser (the other backend's, to 1e-6 relative)
+  VectorXd u_star = VectorXd::Zero(5);
+  u_star[0] = 60;
+  const VectorXd zero = VectorXd::Zero(robot_.nv());
+  const TorqueSolution free = Solve(model_.qpos0, zero, u_star, zero);
+  ASSERT_EQ(free.status, QpStatus::kSolved);
+  TorqueWeights weights;
+  weights.tau_lower = VectorXd::Constant(robot_.nu(), -200);
+  weights.tau_upper = VectorXd::Constant(robot_.nu(), 200);
+  std::vector<int> ankles;
+  for (const char* name : {"left_ankle_pitch", "right_ankle_pitch"}) {
+    const int i = mj_name2id(robot_.model(), mjOBJ_ACTUATOR, name);
+    ankles.push_back(i);
+    weights.tau_lower[i] = -0.4 * std::abs(free.tau[i]);
+    weights.tau_upper[i] = 0.4 * std::abs(free.tau[i]);
+  }
+  const TorqueSolution ipopt = Solve(model_.qpos0, zero, u_star, zero, nullptr, weights);
+  const TorqueSolution active = Solve(model_.qpos0, zero, u_star, zero, nullptr, weights,
+                                      std::make_unique<ActiveSetQpSolver>());
+  for (const TorqueSolution* s : {&ipopt, &active}) {
+    ASSERT_EQ(s->status, QpStatus::kSolved);
+    ExpectPhysical(*s);
+    // within the bounds exactly: the solution is clamped onto them
+    for (int i = 0; i < robot_.nu(); ++i) {
+      EXPECT_LE(s->tau[i], weights.tau_upper[i]) << i;
+      EXPECT_GE(s->tau[i], weights.tau_lower[i]) << i;
+    }
+    // the ankles sit at their bounds
+    for (int i : ankles) EXPECT_NEAR(std::abs(s->tau[i]), weights.tau_upper[i], 1e-6) << i;
+  }
+  EXPECT_LT((ipopt.tau - active.tau).norm(), 1e-6 * std::max(1.0, active.tau.norm()));
+  // and a bound the answer does not reach changes nothing: the unbounded answer, to 1e-9
+  weights.tau_lower.setConstant(-1e4);
+  weights.tau_upper.setConstant(1e4);
+  const TorqueSolution loose = Solve(model_.qpos0, zero, u_star, zero, nullptr, weights,
+                                     std::make_unique<ActiveSetQpSolver>());
+  const TorqueSolution unbounded = Solve(model_.qpos0, zero, u_star, zero, nullptr, {},
+                                         std::make_unique<ActiveSetQpSolver>());
+  EXPECT_TRUE(loose.tau == unbounded.tau);
 }
 
 TEST_F(TorqueOptimizationTest, FormulationSizes) {

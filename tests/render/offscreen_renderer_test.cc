@@ -1,6 +1,8 @@
 #include "render/offscreen_renderer.h"
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -9,6 +11,7 @@
 #include "model/util/error.h"
 #include "render/scene_decor.h"
 #include "render_test_util.h"
+#include "test_paths.h"
 
 namespace hbal {
 namespace {
@@ -114,6 +117,53 @@ TEST(OffscreenRendererTest, SideAndFrontCamerasFrameEveryBody) {
       Project(m, d, "front", kWidth, kHeight, Eigen::Vector3d(d->geom_xpos + 3 * chest));
   EXPECT_TRUE(IsOrange(image, int(px.x()), int(px.y()))) << px.transpose();
   EXPECT_GT(CountOrange(image), 300);
+}
+
+TEST(OffscreenRendererTest, NoCameraNamedTakesTheModelsSideCamera) {
+  Robot robot = testing::UprightHumanoid();
+  const SceneBuilder builder(robot.model(), "");
+  EXPECT_EQ(builder.camera().type, mjCAMERA_FIXED);
+  EXPECT_EQ(builder.camera().fixedcamid, mj_name2id(robot.model(), mjOBJ_CAMERA, "side"));
+}
+
+TEST(OffscreenRendererTest, AModelWithoutASideCameraGetsASideViewOfTheRobot) {
+  // robot A with its cameras taken out, as most published models come
+  std::ifstream file(testing::HumanoidPath());
+  std::stringstream text;
+  text << file.rdbuf();
+  std::string xml = text.str();
+  for (size_t at = xml.find("<camera "); at != std::string::npos; at = xml.find("<camera ")) {
+    xml.erase(at, xml.find("/>", at) + 2 - at);
+  }
+  Robot robot = Robot::FromXml(xml, testing::HumanoidPath());
+  const mjModel* m = robot.model();
+  ASSERT_EQ(m->ncam, 0);
+  mj_resetDataKeyframe(m, robot.data(), mj_name2id(m, mjOBJ_KEY, "upright"));
+  mj_forward(m, robot.data());
+  const SceneBuilder builder(m, "");
+  // tracking the pelvis from the left, 10° from above, twice the robot's 1.6 m height away
+  // (its geoms' span at qpos0: 1.60-1.7 m with the sole boxes and the head's sphere)
+  EXPECT_EQ(builder.camera().type, mjCAMERA_TRACKING);
+  EXPECT_EQ(builder.camera().trackbodyid, mj_name2id(m, mjOBJ_BODY, "pelvis"));
+  EXPECT_EQ(builder.camera().azimuth, 90);
+  EXPECT_NEAR(builder.camera().distance, 3.3, 0.2);
+  // the whole robot in the picture, the camera on its com: the chest's orange about the
+  // middle (0.25 m above the com: 9 % of the image's height up), the head's skin inside it
+  OffscreenRenderer renderer(m, kWidth, kHeight, "");
+  const Image image = renderer.Render(robot.data(), Bare());
+  double x_sum = 0, y_sum = 0;
+  int count = 0, skin = 0, top = kHeight;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (IsOrange(image, x, y)) x_sum += x, y_sum += y, ++count;
+      if (IsSkin(image, x, y)) ++skin, top = std::min(top, y);
+    }
+  }
+  EXPECT_GT(count, 300);
+  EXPECT_NEAR(x_sum / std::max(count, 1), kWidth / 2, 0.1 * kWidth);
+  EXPECT_NEAR(y_sum / std::max(count, 1), kHeight / 2, 0.2 * kHeight);
+  EXPECT_GT(skin, 50);
+  EXPECT_GT(top, 0.05 * kHeight);  // the head's top is in the picture
 }
 
 TEST(OffscreenRendererTest, FreeCameraSeesTheRobot) {

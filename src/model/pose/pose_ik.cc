@@ -77,8 +77,11 @@ std::string Describe(const PoseSpec& spec) {
   if (spec.knee_bend != 0) items.push_back("knee_bend " + Format(spec.knee_bend));
   for (const BodyShift& move : spec.body_shift) {
     const Eigen::Vector3d& b = move.shift;
-    items.push_back(move.body + " shift [" + Format(b[0]) + ", " + Format(b[1]) + ", " +
-                    Format(b[2]) + "]");
+    std::string item = move.body + " shift [" + Format(b[0]) + ", " + Format(b[1]) + ", " +
+                       Format(b[2]) + "]";
+    const double angle = 2 * std::acos(std::min(1.0, std::abs(move.rotation[0])));
+    if (angle > 0) item += " turned " + Format(angle * 180 / M_PI, 3) + "°";
+    items.push_back(item);
   }
   return items.empty() ? "the from pose" : JoinNames(items);
 }
@@ -112,14 +115,15 @@ Targets MakeTargets(Robot& robot, const PoseSpec& spec, const Eigen::VectorXd& f
   const std::string base = robot.BodyName(roles.base), torso = robot.BodyName(roles.torso);
 
   Targets targets;
-  if (shift || pitch || bend || move) {
+  if (spec.hold_trunk && (shift || pitch || bend || move)) {
     // the knees set the com height; otherwise com_shift does
     targets.com_rows = (shift || move) && !bend ? 3 : 2;
     targets.com = CenterOfMass(d) + spec.com_shift;
     AddGroup(&targets, targets.com_rows == 3 ? "com" : "com x, y", "m", targets.com_rows);
   }
-  const bool torso_target = shift || pitch || move;
-  if ((shift || bend || move) && !(torso_target && roles.torso == roles.base)) {
+  const bool torso_target = spec.hold_trunk && (shift || pitch || move);
+  if (spec.hold_trunk && (shift || bend || move) &&
+      !(torso_target && roles.torso == roles.base)) {
     targets.orientations.push_back(RotatedOrientation(d, roles.base, identity));
     AddGroup(&targets, base + " orientation", "rad", 3);
   }
@@ -140,7 +144,7 @@ Targets MakeTargets(Robot& robot, const PoseSpec& spec, const Eigen::VectorXd& f
     }
   }
   for (const BodyShift& body_shift : spec.body_shift) {
-    BodyPose pose = RotatedOrientation(d, robot.BodyId(body_shift.body), identity);
+    BodyPose pose = RotatedOrientation(d, robot.BodyId(body_shift.body), body_shift.rotation);
     pose.pos += body_shift.shift;
     targets.poses.push_back(pose);
     AddGroup(&targets, body_shift.body + " pose", "m, rad", 6);
@@ -282,7 +286,11 @@ PoseIkResult SolvePoseIk(Robot& robot, const PoseSpec& spec) {
                 "needs z = 0 with it");
   }
   for (const BodyShift& move : spec.body_shift) {
-    if (!move.shift.allFinite()) throw Error("pose ik: " + Describe(spec) + " is not finite");
+    if (!move.shift.allFinite() || !move.rotation.allFinite() ||
+        std::abs(move.rotation.norm() - 1) > 1e-9) {
+      throw Error("pose ik: " + Describe(spec) + " is not finite (or a rotation not a unit "
+                  "quaternion)");
+    }
     if (std::find(spec.fixed.begin(), spec.fixed.end(), move.body) != spec.fixed.end()) {
       throw Error("pose ik: " + move.body + " cannot be both fixed and shifted");
     }

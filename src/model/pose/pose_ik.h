@@ -14,10 +14,12 @@
 
 namespace hbal {
 
-// a body moved from its place in the from pose, keeping its orientation: a swing foot
+// a body moved from its place in the from pose, keeping its orientation (a swing foot), or
+// turned by a world-frame rotation about its origin as well (a sole levelled)
 struct BodyShift {
   std::string body;
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // m, world frame
+  Eigen::Vector4d rotation = Eigen::Vector4d(1, 0, 0, 0);  // unit quaternion (w, x, y, z)
 };
 
 // a generated pose: targets relative to a starting pose, with the contact bodies fixed. a zero
@@ -42,6 +44,9 @@ struct PoseSpec {
   // bodies that keep their world pose
   std::vector<std::string> fixed = {"left_foot", "right_foot"};
   RoleNames roles;  // the torso and knees, when the robot's rules do not find them
+  // false: the body shifts alone are the targets, the com and the trunk's orientation free (a
+  // sole levelled may need the base to roll)
+  bool hold_trunk = true;
 };
 
 struct PoseIkResult {

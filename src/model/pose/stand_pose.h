@@ -19,8 +19,9 @@ namespace hbal {
 constexpr const char* kStandPoseName = "stand";
 
 struct StandOptions {
-  double knee_bend = 0.3;  // rad, each knee (robot_roles.h) from its qpos0 value, 0: straight
+  double knee_bend = 0.3;  // rad, each knee (robot_roles.h) from its value there, 0: straight
   RoleNames roles;
+  std::string from;  // the keyframe to start from; empty: the model's reference pose qpos0
 };
 
 struct StandPose {
@@ -31,12 +32,13 @@ struct StandPose {
   double vertical_residual = 0;  // N, the vertical base force mj_inverse still needs there
 };
 
-// from the model's reference pose qpos0, in which the soles must be level (a model drawn
-// standing): the knees bent by knee_bend with the soles kept where they are, the com moved over
+// from the model's reference pose qpos0 (or a keyframe): each sole turned level and raised to
+// the highest one's when it is not (a model drawn a little out of level; pose ik on the soles'
+// poses), the knees bent by knee_bend with the soles kept where they are, the com moved over
 // the support polygon's centroid (pose ik, pose_ik.h), then the robot lowered onto the floor
 // to the height at which mujoco's contacts carry its weight (mj_inverse, bisection to 0.1 µm).
-// throws Error saying what to add or change when the soles are not level in qpos0, the model
-// has no floor, the pose cannot be reached, or the floor cannot hold τ₀ (eq. 8) there
+// throws Error saying what to add or change when the soles cannot be levelled, the model has no
+// floor, the pose cannot be reached, or the floor cannot hold τ₀ (eq. 8) there
 StandPose FindStandPose(Robot& robot, const std::vector<int>& contacts,
                         const StandOptions& options = {});
 

@@ -13,9 +13,7 @@ namespace {
 class FootTiltRecorder : public Recorder {
  public:
   void Step(const StepView& s, RunResult* result) override {
-    for (int body : s.model.contact_bodies) {
-      result->foot_tilt_max = std::max(result->foot_tilt_max, SoleTilt(s.d, body));
-    }
+    result->foot_tilt_max = std::max(result->foot_tilt_max, MaxSoleTilt(s));
   }
 };
 

@@ -39,8 +39,7 @@ class EndWindowRecorder : public Recorder {
     if (s.step < steps_ - window_steps_) return;
     const bool first = s.step == steps_ - window_steps_;
     EndWindow* window = &result->end_window;
-    double tilt = 0;
-    for (int body : s.model.contact_bodies) tilt = std::max(tilt, SoleTilt(s.d, body));
+    const double tilt = MaxSoleTilt(s);
     const double qdot =
         (s.model.U.transpose() * Eigen::Map<const Eigen::VectorXd>(s.d->qvel, s.m->nv)).norm();
     const double q = s.control.y.norm();

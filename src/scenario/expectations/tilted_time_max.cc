@@ -11,8 +11,7 @@ class TiltedTimeRecorder : public Recorder {
  public:
   explicit TiltedTimeRecorder(double threshold) : threshold_(threshold) {}
   void Step(const StepView& s, RunResult* result) override {
-    bool tilted = false;
-    for (int body : s.model.contact_bodies) tilted = tilted || SoleTilt(s.d, body) > threshold_;
+    const bool tilted = MaxSoleTilt(s) > threshold_;
     if (tilted) result->tilted_time += s.dt;
     if (tilted && result->first_tilt_time < 0) result->first_tilt_time = s.time;
   }

@@ -93,19 +93,76 @@ TEST(StandPoseTest, RobotAStandsWithAnyKneeBend) {
   }
 }
 
-TEST(StandPoseTest, SolesNotLevelInQpos0AskForAKeyframe) {
-  // robot A drawn with its left sole pitched 0.05 rad: the toe 1 cm lower than the heel in qpos0
+// robot A drawn a little out of level, as published mesh soles are: its left sole pitched
+// `pitch` rad about its own y and its right sole `drop` m lower in qpos0
+Robot OutOfLevelRobotA(const std::string& euler, double drop) {
   std::string xml = ReadFile(testing::HumanoidPath());
-  const std::string sole = "<geom name=\"left_foot_sole\" class=\"sole\"";
-  xml.replace(xml.find(sole), sole.size(), sole + " euler=\"0 0.05 0\"");
-  Robot robot = Robot::FromXml(xml, "tilted robot");
+  const std::string left = "<geom name=\"left_foot_sole\" class=\"sole\"";
+  xml.replace(xml.find(left), left.size(), left + " euler=\"" + euler + "\"");
+  std::ostringstream pos;
+  pos.precision(17);
+  // the sole class's box centre (mjcf/humanoid.xml: 0.05 0 -0.04), moved down
+  pos << "0.05 0 " << -0.04 - drop;
+  const std::string right = "<geom name=\"right_foot_sole\" class=\"sole\"";
+  xml.replace(xml.find(right), right.size(), right + " pos=\"" + pos.str() + "\"");
+  return Robot::FromXml(xml, "out-of-level robot");
+}
+
+TEST(StandPoseTest, SolesOutOfLevelAreLevelledFirst) {
+  // 0.8° of pitch (3.1 mm over the 0.22 m sole) and 2 mm of height: the mesh soles
+  Robot robot = OutOfLevelRobotA("0 0.014 0", 0.002);
+  const std::vector<int> feet = robot.BodyIds({"left_foot", "right_foot"});
+  const auto [low0, high0] = SoleHeights(robot, Eigen::Map<const Eigen::VectorXd>(
+                                                    robot.model()->qpos0, robot.nq()),
+                                          feet);
+  ASSERT_GT(high0 - low0, 3e-3);
+  const StandPose stand = FindStandPose(robot, feet);
+  // level to the ik's 1e-8 (m, rad) over a sole of 0.22 m, on the floor, the com over the middle
+  const auto [low, high] = SoleHeights(robot, stand.qpos, feet);
+  EXPECT_LT(high - low, 1e-7);
+  EXPECT_NEAR(low, FloorHeight(robot.model()) - stand.depth, 1e-12);
+  EXPECT_LT((stand.com - stand.middle).norm(), 1e-7);
+  EXPECT_TRUE(ComputeHoldingTorque(robot.model(), robot.data(), stand.qpos, feet).FloorCanHold());
+}
+
+TEST(StandPoseTest, ASoleFarOutOfLevelIsRefusedSayingWhy) {
+  // rolled 0.9 rad: not a drawing a little out of level
+  Robot robot = OutOfLevelRobotA("0.9 0 0", 0);
   try {
     FindStandPose(robot, robot.BodyIds({"left_foot", "right_foot"}));
-    FAIL() << "a tilted sole stood";
+    FAIL() << "a sole rolled 0.9 rad stood";
   } catch (const Error& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("not level in the model's reference pose qpos0"), std::string::npos)
+    // a box rolled 0.9 rad stands on an edge
+    EXPECT_NE(what.find("stand on an edge or a corner in qpos0: more than the 5.7°"),
+              std::string::npos)
         << what;
+    EXPECT_NE(what.find("keyframe"), std::string::npos) << what;
+  }
+}
+
+TEST(StandPoseTest, ASoleThatCannotBeLevelledSaysWhy) {
+  // legs of five joints (tests/robots/five_joint_legs.xml), the soles rolled 3° apart: with no
+  // ankle roll a foot's roll is the base's and its hip's, and the two hips cannot splay the feet
+  // apart in opposite rolls while both stay where they are
+  std::ifstream file(testing::RepoPath("tests/robots/five_joint_legs.xml"));
+  std::stringstream text;
+  text << file.rdbuf();
+  std::string xml = text.str();
+  for (const char* side : {"left", "right"}) {
+    const std::string sole = std::string("<geom name=\"") + side + "_sole\"";
+    xml.replace(xml.find(sole), sole.size(),
+                sole + " euler=\"" + (side[0] == 'l' ? "0.026" : "-0.026") + " 0 0\"");
+  }
+  Robot robot = Robot::FromXml(xml, "rolled soles");
+  try {
+    FindStandPose(robot, robot.BodyIds({"left_foot", "right_foot"}));
+    FAIL() << "soles rolled apart stood";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("are not level in qpos0 (tilted up to 1.49°"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("cannot be levelled: pose ik"), std::string::npos) << what;
     EXPECT_NE(what.find("keyframe"), std::string::npos) << what;
   }
 }
