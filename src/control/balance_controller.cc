@@ -94,6 +94,8 @@ BalanceController::BalanceController(const Robot& robot, const ReducedModel& mod
     options.min_normal_force = parameters.mpc.min_normal_force;
     options.joint_ranges = parameters.mpc.joint_ranges;
     options.joint_margin = parameters.mpc.joint_margin;
+    options.tau_lower = optimizer_.weights().tau_lower;
+    options.tau_upper = optimizer_.weights().tau_upper;
     mpc_ = std::make_unique<LinearMpc>(
         model.A, model.B, lqr_, LqrInputWeight(parameters, model.k),
         LinearizeContactLimits(m_, setup.get(), model, options), parameters.mpc);

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 
 #include "model/support_polygon.h"
 #include "model/util/error.h"
@@ -63,6 +64,7 @@ const char* ContactLimitKindName(ContactLimitKind kind) {
     case ContactLimitKind::kCop: return "cop";
     case ContactLimitKind::kYaw: return "yaw";
     case ContactLimitKind::kJoint: return "joint";
+    case ContactLimitKind::kTorque: return "torque";
   }
   return "?";
 }
@@ -171,15 +173,37 @@ ContactLimits LinearizeContactLimits(const mjModel* m, mjData* d, const ReducedM
     }
   }
   const int n_joint = static_cast<int>(joint_rows.size());
-  limits.Gx = Eigen::MatrixXd::Zero(n_rows + n_joint, 2 * k);
-  limits.Gu = Eigen::MatrixXd::Zero(n_rows + n_joint, k);
-  limits.h.resize(n_rows + n_joint);
+  // a bounded actuator i: lo ≤ τ₀ᵢ + Pᵢu ≤ hi with P = (ÛᵀSᵀ)⁺
+  std::vector<Eigen::VectorXd> torque_rows;
+  std::vector<double> torque_bounds;
+  if (options.tau_lower.size() == m->nu && options.tau_upper.size() == m->nu) {
+    const Eigen::MatrixXd p = model.input_map.completeOrthogonalDecomposition().pseudoInverse();
+    for (int i = 0; i < m->nu; ++i) {
+      for (const double sign : {1.0, -1.0}) {
+        const double bound = sign > 0 ? options.tau_upper[i] : options.tau_lower[i];
+        if (!std::isfinite(bound)) continue;
+        torque_rows.push_back(sign * p.row(i).transpose());
+        torque_bounds.push_back(sign * (bound - model.tau0[i]));
+        kinds.push_back(ContactLimitKind::kTorque);
+        limits.joints.push_back(i);
+      }
+    }
+  }
+  const int n_torque = static_cast<int>(torque_rows.size());
+  const int total = n_rows + n_joint + n_torque;
+  limits.Gx = Eigen::MatrixXd::Zero(total, 2 * k);
+  limits.Gu = Eigen::MatrixXd::Zero(total, k);
+  limits.h.resize(total);
   limits.Gx.topRows(n_rows) = limits.Gw * limits.Wx;
   limits.Gu.topRows(n_rows) = limits.Gw * limits.Wu;
   limits.h.head(n_rows) = limits.hw - limits.Gw * limits.w0;
   for (int i = 0; i < n_joint; ++i) {
     limits.Gx.row(n_rows + i).head(k) = joint_rows[i].transpose();
     limits.h[n_rows + i] = joint_bounds[i];
+  }
+  for (int i = 0; i < n_torque; ++i) {
+    limits.Gu.row(n_rows + n_joint + i) = torque_rows[i].transpose();
+    limits.h[n_rows + n_joint + i] = torque_bounds[i];
   }
   return limits;
 }

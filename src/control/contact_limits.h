@@ -41,9 +41,13 @@ struct ContactLimitOptions {
   // reduced model knows no joint ranges, and a plan that leaves them is not what the robot does
   bool joint_ranges = false;
   double joint_margin = 0;
+  // the model's bounds on the actuators' forces (model/actuators.h; empty: none) on the least-
+  // norm torque that gives u, τ = τ₀ + (ÛᵀSᵀ)⁺u: the torque optimisation spends τ on more than
+  // u (θ̈* of eq. 31, the contact forces), so this is the part u alone needs
+  Eigen::VectorXd tau_lower, tau_upper;
 };
 
-enum class ContactLimitKind { kNormal, kFriction, kCop, kYaw, kJoint };
+enum class ContactLimitKind { kNormal, kFriction, kCop, kYaw, kJoint, kTorque };
 const char* ContactLimitKindName(ContactLimitKind kind);
 
 struct ContactLimits {
@@ -62,7 +66,8 @@ struct ContactLimits {
   Eigen::MatrixXd Gx, Gu;
   Eigen::VectorXd h;
   std::vector<ContactLimitKind> kinds;
-  std::vector<int> joints;  // per row: the joint of a kJoint row, −1 otherwise
+  std::vector<int> joints;  // per row: the joint of a kJoint row, the actuator of a kTorque
+                            // row, −1 otherwise
 
   int rows() const { return static_cast<int>(h.size()); }
   int wrench_rows() const { return static_cast<int>(hw.size()); }

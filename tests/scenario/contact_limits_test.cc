@@ -8,12 +8,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include <Eigen/QR>
 #include <gtest/gtest.h>
 
 #include "control/balance_controller.h"
+#include "model/robot.h"
+#include "reduction/reduced_model.h"
 #include "model/support_polygon.h"
 #include "scenario/run_setup.h"
 #include "scenario/scenario.h"
@@ -231,6 +235,52 @@ TEST(ContactLimitsTest, TheReducedLimitsPredictTheQpsCopAndActiveEdges) {
   EXPECT_LT(a.cop_y_max, 0.06);
   EXPECT_LT(a.cop_y_rms, 0.03);
   EXPECT_LT(a.fz_max, 0.05);
+}
+
+}  // namespace
+}  // namespace hbal
+
+namespace hbal {
+namespace {
+
+TEST(ContactLimitsTest, TorqueBoundsAreRowsOnTheLeastNormTorqueOfU) {
+  // two bounded actuators (the upper side of the left ankle pitch, both of the knee): their
+  // rows read lo ≤ τ₀ᵢ + Pᵢu ≤ hi with P = (ÛᵀSᵀ)⁺, whose τ gives u back (ÛᵀSᵀP = I, to 1e-12)
+  Robot robot = Robot::Load(testing::HumanoidPath());
+  const mjModel* m = robot.model();
+  DeriveOptions derive;
+  derive.contacts = {"left_foot", "right_foot"};
+  derive.order = 5;
+  const ReducedModel model = DeriveReducedModel(robot, robot.PoseQpos("upright"), derive);
+  ContactLimitOptions options;
+  const double inf = std::numeric_limits<double>::infinity();
+  options.tau_lower = Eigen::VectorXd::Constant(m->nu, -inf);
+  options.tau_upper = Eigen::VectorXd::Constant(m->nu, inf);
+  const int ankle = mj_name2id(m, mjOBJ_ACTUATOR, "left_ankle_pitch");
+  const int knee = mj_name2id(m, mjOBJ_ACTUATOR, "left_knee");
+  options.tau_upper[ankle] = 30;
+  options.tau_lower[knee] = -20;
+  options.tau_upper[knee] = 50;
+  MjDataPtr data = robot.MakeData();
+  const ContactLimits plain = LinearizeContactLimits(m, data.get(), model, ContactLimitOptions());
+  const ContactLimits limits = LinearizeContactLimits(m, data.get(), model, options);
+  ASSERT_EQ(limits.rows(), plain.rows() + 3);
+  const Eigen::MatrixXd p = model.input_map.completeOrthogonalDecomposition().pseudoInverse();
+  EXPECT_LT((model.input_map * p - Eigen::MatrixXd::Identity(5, 5)).cwiseAbs().maxCoeff(), 1e-12);
+  const Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(5, -3, 4);
+  const Eigen::VectorXd tau = model.tau0 + p * u;
+  const Eigen::VectorXd x = Eigen::VectorXd::Zero(10);
+  const Eigen::VectorXd slack = limits.h - limits.Gx * x - limits.Gu * u;  // ≥ 0: within
+  // in actuator order (the knee before the ankle), upper bound first
+  ASSERT_LT(knee, ankle);
+  const double expected[3] = {50 - tau[knee], tau[knee] + 20, 30 - tau[ankle]};
+  const int actuator[3] = {knee, knee, ankle};
+  int row = plain.rows();
+  for (int i = 0; i < 3; ++i, ++row) {
+    EXPECT_EQ(limits.kinds[row], ContactLimitKind::kTorque);
+    EXPECT_EQ(limits.joints[row], actuator[i]);
+    EXPECT_NEAR(slack[row], expected[i], 1e-9);
+  }
 }
 
 }  // namespace
