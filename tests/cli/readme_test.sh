@@ -52,13 +52,13 @@ else
   echo "FAIL the README's study example:"; cat "$tmp/study.log"; fail=1
 fi
 # every hbal command of the README's shell blocks, run as written from a folder holding the
-# repository's scenarios, studies and models (runs without pictures: --no-render --no-plots;
-# the study only written as a job script: its 26 points take minutes). the exit code each must
-# give is the one the README states beside it: 1 for the 230 N push ("the run exits 1") and for
+# repository's scenarios, studies, models and test robots (runs without pictures: --no-render
+# --no-plots; the study only written as a job script: its 26 points take minutes). the exit code
+# each must give is the one the README states beside it: 1 for the 230 N push ("the run exits 1") and for
 # the trunk push on 0.26 m soles (a file asserting robot A's fall), 0 for the rest
 work=$tmp/work
 mkdir -p "$work"
-for d in scenarios studies mjcf; do ln -s "$repo/$d" "$work/$d"; done
+for d in scenarios studies mjcf tests; do ln -s "$repo/$d" "$work/$d"; done
 python3 - "$readme" > "$tmp/commands" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
