@@ -23,13 +23,48 @@ endif()
 message(STATUS "x86-64-v3 (AVX2, FMA): ${HBAL_X86_64_V3}")
 
 # debian's mujocoConfig.cmake names a qhull include folder that its package does not ship,
-# so the library is found by hand.
-find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
-find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+# so the library is found by hand: debian's 2.2.2, or a mujoco 3.x installed under
+# HBAL_MUJOCO_ROOT (-D or the environment; docs/reference.md#mujoco-3), found there only
+set(HBAL_MUJOCO_ROOT "$ENV{HBAL_MUJOCO_ROOT}" CACHE PATH
+    "prefix of a mujoco 3.x install (PREFIX/include/mujoco, PREFIX/lib); empty: the system's")
+# a build folder configured again with another root finds the library again
+if(NOT "${HBAL_MUJOCO_ROOT}" STREQUAL "${HBAL_MUJOCO_ROOT_FOUND}")
+  unset(MUJOCO_INCLUDE_DIR CACHE)
+  unset(MUJOCO_LIBRARY CACHE)
+endif()
+set(HBAL_MUJOCO_ROOT_FOUND "${HBAL_MUJOCO_ROOT}" CACHE INTERNAL "the root MUJOCO_* were found in")
+if(HBAL_MUJOCO_ROOT)
+  find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h PATHS "${HBAL_MUJOCO_ROOT}/include" REQUIRED
+            NO_DEFAULT_PATH)
+  find_library(MUJOCO_LIBRARY mujoco PATHS "${HBAL_MUJOCO_ROOT}/lib" "${HBAL_MUJOCO_ROOT}/lib64"
+               REQUIRED NO_DEFAULT_PATH)
+else()
+  find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h REQUIRED)
+  find_library(MUJOCO_LIBRARY mujoco REQUIRED)
+endif()
 add_library(mujoco::mujoco UNKNOWN IMPORTED)
 set_target_properties(mujoco::mujoco PROPERTIES
   IMPORTED_LOCATION "${MUJOCO_LIBRARY}"
   INTERFACE_INCLUDE_DIRECTORIES "${MUJOCO_INCLUDE_DIR}")
+# the header's version (222 for 2.2.2, 3005000 for 3.5.0): tests whose outcome differs by
+# version name it (tests/CMakeLists.txt)
+file(STRINGS "${MUJOCO_INCLUDE_DIR}/mujoco/mujoco.h" mujoco_version_line
+     REGEX "^#define mjVERSION_HEADER [0-9]+")
+string(REGEX REPLACE "^#define mjVERSION_HEADER ([0-9]+).*" "\\1" HBAL_MUJOCO_VERSION_HEADER
+       "${mujoco_version_line}")
+if(HBAL_MUJOCO_VERSION_HEADER LESS 300)
+  set(HBAL_MUJOCO3 OFF)
+else()
+  set(HBAL_MUJOCO3 ON)
+endif()
+# a library outside the system's folders is found at run time through the binaries' rpath (the
+# build's and the installed one)
+get_filename_component(mujoco_library_dir "${MUJOCO_LIBRARY}" DIRECTORY)
+if(HBAL_MUJOCO_ROOT)
+  list(APPEND CMAKE_BUILD_RPATH "${mujoco_library_dir}")
+  list(APPEND CMAKE_INSTALL_RPATH "${mujoco_library_dir}")
+endif()
+message(STATUS "mujoco: ${MUJOCO_LIBRARY} (mjVERSION_HEADER ${HBAL_MUJOCO_VERSION_HEADER})")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)

@@ -11,6 +11,7 @@
 #include "model/bit_equal.h"
 #include "model/equality_constraints.h"
 #include "model/error.h"
+#include "model/mujoco_compat.h"
 
 namespace hbal {
 namespace {
@@ -59,8 +60,8 @@ void ContactJacobianRate(const mjModel* m, const mjData* d, const std::vector<in
   }
 }
 
-// M⁻¹'s lower triangle from mujoco's factor M = Lᵀ D L (qLD after mj_factorM: D_k at
-// dof_Madr[k], then L(k, a) for k's ancestors a, nearest first): M⁻¹ = Sᵀ S with
+// M⁻¹'s lower triangle from mujoco's factor M = Lᵀ D L (qLD after mj_factorM; its layout
+// differs by version, mjcompat::ForEachFactorEntry): M⁻¹ = Sᵀ S with
 // S = D^-1/2 L⁻ᵀ, whose column i is zero but on i and its ancestors (the tree's sparsity: a few
 // entries), then the lower triangle of SᵀS
 Eigen::MatrixXd InverseInertiaLower(const mjModel* m, const mjData* d) {
@@ -72,10 +73,9 @@ Eigen::MatrixXd InverseInertiaLower(const mjModel* m, const mjData* d) {
     double* column = s.col(i).data();
     column[i] = 1;
     for (int r = i; r >= 0; r = m->dof_parentid[r]) {
-      const mjtNum* l = d->qLD + m->dof_Madr[r] + 1;
       const double x = column[r];  // final here: held in a register, not reloaded per store
-      for (int a = m->dof_parentid[r]; a >= 0; a = m->dof_parentid[a]) column[a] -= *l++ * x;
-      column[r] = x * d->qLDiagSqrtInv[r];
+      mjcompat::ForEachFactorEntry(m, d, r, [&](int a, double l) { column[a] -= l * x; });
+      column[r] = x * mjcompat::FactorDiagonalSqrtInv(m, d, r);
     }
   }
   // M⁻¹(i, j) = Σ_r S(r, i) S(r, j) over r ≤ j ≤ i (an ancestor's index is below its
@@ -195,7 +195,9 @@ void ReadEquationOfMotion(const mjModel* m, const mjData* d, Eigen::Ref<const Ei
   }
   // eq. (5): generalized force = actuator_momentᵀ · actuator force
   // (a row-major nu x nv is Sᵀ's column-major layout: copied only when its bytes change)
-  const Eigen::Map<const Eigen::MatrixXd> st(d->actuator_moment, nv, nu);
+  thread_local std::vector<mjtNum> moment;  // mujoco 3's sparse moments made dense
+  const Eigen::Map<const Eigen::MatrixXd> st(mjcompat::DenseActuatorMoment(m, d, &moment), nv,
+                                             nu);
   if (!BitEqual(dyn.St, st)) dyn.St = st;
   ContactJacobian(m, d, contact_bodies, &dyn.Jc);
   if (all) ContactJacobianRate(m, d, contact_bodies, &dyn.Jcdot_qvel);
@@ -233,7 +235,7 @@ void ComputeConstrainedDynamics(const mjModel* m, mjData* d,
     // the position stages
     mj_kinematics(m, d);
     mj_comPos(m, d);
-    mj_crb(m, d);
+    mjcompat::ComputeInertia(m, d);  // mj_crb (2.2)
     mj_transmission(m, d);
     if (all) {
       mj_comVel(m, d);
@@ -255,7 +257,7 @@ void ComputeConstrainedDynamics(const mjModel* m, mjData* d,
   // never inverted
   if (m->ntendon == 0) mj_factorM(m, d);  // else mj_fwdPosition did
   for (int i = 0; i < nv; ++i) {
-    const double pivot = d->qLD[m->dof_Madr[i]];
+    const double pivot = mjcompat::FactorDiagonal(m, d, i);
     if (!(pivot > 0) || !std::isfinite(pivot)) throw Error("dynamics: M is not positive definite");
   }
   Eigen::MatrixXd m_inv = InverseInertiaLower(m, d);

@@ -1,6 +1,7 @@
 #include "model/equality_constraints.h"
 
 #include "model/error.h"
+#include "model/mujoco_compat.h"
 
 namespace hbal {
 namespace {
@@ -19,7 +20,7 @@ const char* TypeName(int type) {
 
 void CheckEqualityConstraints(const mjModel* m, const std::string& robot_name) {
   for (int i = 0; i < m->neq; ++i) {
-    if (!m->eq_active[i] || m->eq_type[i] == mjEQ_JOINT) continue;
+    if (!mjcompat::EqualityActive(m, i) || m->eq_type[i] == mjEQ_JOINT) continue;
     const char* name = mj_id2name(m, mjOBJ_EQUALITY, i);
     throw Error(robot_name + ": equality constraint " +
                 (name ? "'" + std::string(name) + "'" : "number " + std::to_string(i)) +
@@ -30,7 +31,7 @@ void CheckEqualityConstraints(const mjModel* m, const std::string& robot_name) {
 
 int ActiveEqualityCount(const mjModel* m) {
   int count = 0;
-  for (int i = 0; i < m->neq; ++i) count += m->eq_active[i] != 0;
+  for (int i = 0; i < m->neq; ++i) count += mjcompat::EqualityActive(m, i);
   return count;
 }
 
@@ -42,7 +43,7 @@ EqualityRows ComputeEqualityRows(const mjModel* m, const Eigen::VectorXd& qpos,
   rows.Jdot_qvel = Eigen::VectorXd::Zero(count);
   int row = 0;
   for (int i = 0; i < m->neq; ++i) {
-    if (!m->eq_active[i]) continue;
+    if (!mjcompat::EqualityActive(m, i)) continue;
     if (m->eq_type[i] != mjEQ_JOINT) throw Error("dynamics: an unsupported equality constraint");
     const int joint1 = m->eq_obj1id[i], joint2 = m->eq_obj2id[i];
     rows.J(row, m->jnt_dofadr[joint1]) = 1;

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "model/error.h"
+#include "model/mujoco_compat.h"
 
 namespace hbal {
 namespace {
@@ -59,7 +60,7 @@ LoadedRobot LoadRobotWithFloor(const std::string& mjcf_path, FloorMode mode,
     wrapper = path.parent_path() / ("hbal_floor_wrapper_" + std::to_string(i) + ".xml");
   }
   // mujoco 2.2 holds virtual file names of up to 1000 characters
-  if (wrapper.string().size() >= mjMAXVFSNAME) {
+  if (wrapper.string().size() >= mjcompat::kMaxVfsName) {
     throw Error(mjcf_path + ": the folder's path is too long (" +
                 std::to_string(wrapper.string().size()) + " characters) to add a floor; add a "
                 "plane geom to the model, or set floor: none");

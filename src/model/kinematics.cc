@@ -1,5 +1,7 @@
 #include "model/kinematics.h"
 
+#include "model/mujoco_compat.h"
+
 namespace hbal {
 
 void SetKinematics(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos) {
@@ -9,8 +11,8 @@ void SetKinematics(const mjModel* m, mjData* d, const Eigen::VectorXd& qpos) {
 }
 
 Eigen::Vector3d ComVelocity(const mjModel* m, mjData* d) {
-  const int mark = d->pstack;
-  mjtNum* momentum = mj_stackAlloc(d, 3 * m->nbody);
+  mjcompat::StackFrame stack(d);
+  mjtNum* momentum = stack.Allocate(3 * m->nbody);
   mjtNum velocity[6];
   for (int b = 0; b < m->nbody; ++b) {
     mj_objectVelocity(m, d, mjOBJ_BODY, b, velocity, 0);
@@ -22,7 +24,6 @@ Eigen::Vector3d ComVelocity(const mjModel* m, mjData* d) {
   }
   Eigen::Vector3d result;
   mju_scl3(result.data(), momentum, 1 / mjMAX(mjMINVAL, m->body_subtreemass[0]));
-  d->pstack = mark;
   return result;
 }
 

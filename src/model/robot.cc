@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -11,6 +10,7 @@
 
 #include "model/error.h"
 #include "model/mjcf_textures.h"
+#include "model/mujoco_compat.h"
 #include "model/mujoco_memory.h"
 #include "model/names.h"
 
@@ -64,11 +64,10 @@ MjModelPtr CompileText(const std::string& xml, const std::string& file_name, std
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   const char* file = file_name.c_str();
-  if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(xml.size())) != 0) {
+  if (!mjcompat::AddVfsBuffer(vfs.get(), file, xml.data(), static_cast<int>(xml.size()))) {
     *error = "mujoco could not hold the model text";
     return nullptr;
   }
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), file)], xml.data(), xml.size());
   std::array<char, 1000> message{};
   mjModel* model = mj_loadXML(file, vfs.get(), message.data(), message.size());
   if (!model) *error = OneLine(message.data());
@@ -79,7 +78,7 @@ MjModelPtr CompileText(const std::string& xml, const std::string& file_name, std
 // not compile (the caller's own compile then reports what is wrong with the text)
 MjModelPtr CompileWithoutTextures(const std::string& xml, const std::string& file_name) {
   const std::string blank = BlankTextures(xml);
-  if (blank == xml || file_name.size() >= mjMAXVFSNAME) return nullptr;
+  if (blank == xml || file_name.size() >= mjcompat::kMaxVfsName) return nullptr;
   std::string error;
   try {
     return CompileText(blank, file_name, &error);

@@ -10,6 +10,7 @@
 #include <GL/osmesa.h>
 
 #include "model/error.h"
+#include "model/mujoco_compat.h"
 #include "model/names.h"
 #include "render/scene_decor.h"
 
@@ -27,7 +28,7 @@ OSMesaContext Os(void* context) { return static_cast<OSMesaContext>(context); }
 // whether every light of m is directional (the headlight is)
 bool OnlyDirectionalLights(const mjModel* m) {
   for (int i = 0; i < m->nlight; ++i) {
-    if (!m->light_directional[i]) return false;
+    if (!mjcompat::LightDirectional(m, i)) return false;
   }
   return true;
 }

@@ -2,6 +2,8 @@
 
 #include <Eigen/Core>
 
+#include "model/mujoco_compat.h"
+
 namespace hbal {
 namespace {
 
@@ -23,7 +25,7 @@ mjvGeom* NewGeom(int type, const float rgba[4], mjvScene* scn) {
 
 void Connect(mjvGeom* g, int type, double width, const Eigen::Vector3d& a,
              const Eigen::Vector3d& b) {
-  mjv_makeConnector(g, type, width, a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+  mjcompat::MakeConnector(g, type, width, a.data(), b.data());
 }
 
 }  // namespace

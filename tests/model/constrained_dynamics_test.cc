@@ -7,12 +7,14 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <gtest/gtest.h>
 
+#include "model/mujoco_compat.h"
 #include "model/robot.h"
 #include "model/tangent.h"
 #include "temp_dir.h"
@@ -72,8 +74,9 @@ TEST_F(ConstrainedDynamicsTest, TheStagesUsedGiveMujocosOwnNumbers) {
     mj_fullM(m, dense.data(), reference->qM);
     const VectorXd h = Eigen::Map<const VectorXd>(reference->qfrc_bias, m->nv) -
                        Eigen::Map<const VectorXd>(reference->qfrc_passive, m->nv);
-    const MatrixXd st =
-        Eigen::Map<const RowMatrix>(reference->actuator_moment, m->nu, m->nv).transpose();
+    std::vector<mjtNum> moment;
+    const MatrixXd st = Eigen::Map<const RowMatrix>(
+        mjcompat::DenseActuatorMoment(m, reference.get(), &moment), m->nu, m->nv).transpose();
     const ConstrainedDynamics full = Dynamics(qpos, qvel, both_feet_);
     EXPECT_TRUE(full.M == MatrixXd(dense));
     EXPECT_TRUE(full.h == h);
@@ -264,6 +267,32 @@ class WeldedHumanoid {
   std::unique_ptr<Robot> robot_;
 };
 
+// mujoco 3 has J̇ itself (mj_jacDot): the hand-written J̇_C θ̇ (the bodies' accelerations from
+// cdof_dot, only along the feet's chains) is its J̇ θ̇ at each foot's origin, to round-off
+// (1e-12 of the rate's norm: a sum of ~40 terms of that size). under 2.2.2, skipped
+TEST_F(ConstrainedDynamicsTest, ContactJacobianRateIsMujoco3sJacDot) {
+  const mjModel* m = robot_.model();
+  mjData* d = robot_.data();
+  std::mt19937 rng(5);
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMatrix jacp(3, m->nv), jacr(3, m->nv);
+  for (const VectorXd& qpos : Poses()) {
+    const VectorXd qvel = RandomVector(38, 0.5, rng);
+    const ConstrainedDynamics dyn = Dynamics(qpos, qvel, both_feet_);
+    for (int i = 0; i < 2; ++i) {
+      const int foot = both_feet_[i];
+      if (!mjcompat::JacobianDot(m, d, jacp.data(), jacr.data(), d->xpos + 3 * foot, foot)) {
+        GTEST_SKIP() << "mujoco " << mj_versionString() << " has no mj_jacDot";
+      }
+      VectorXd rate(6);
+      rate << jacp * qvel, jacr * qvel;
+      EXPECT_LE((dyn.Jcdot_qvel.segment<6>(6 * i) - rate).norm(),
+                1e-12 * dyn.Jcdot_qvel.norm())
+          << dyn.Jcdot_qvel.segment<6>(6 * i).transpose() << " vs " << rate.transpose();
+    }
+  }
+}
+
 TEST_F(ConstrainedDynamicsTest, EquationSevenMatchesMujocoWithWeldedFeetAtRest) {
   std::mt19937 rng(5);
   for (const VectorXd& qpos : Poses()) {
@@ -351,7 +380,9 @@ TEST(EquationOfMotionFromDataTest, OneBufferFollowsModelsOfOneSizeWithOtherTrees
     RowMatrix dense(m->nv, m->nv);
     mj_fullM(m, dense.data(), d->qM);
     EXPECT_TRUE(dyn.M == MatrixXd(dense)) << "round " << round << "\n" << dyn.M;
-    const MatrixXd st = Eigen::Map<const RowMatrix>(d->actuator_moment, m->nu, m->nv).transpose();
+    std::vector<mjtNum> moment;
+    const MatrixXd st = Eigen::Map<const RowMatrix>(
+        mjcompat::DenseActuatorMoment(m, d.get(), &moment), m->nu, m->nv).transpose();
     EXPECT_TRUE(dyn.St == st) << "round " << round << "\n" << dyn.St;
   }
 }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
+#include "model/mujoco_compat.h"
 #include "model/robot.h"
 #include "test_paths.h"
 
@@ -19,7 +20,7 @@ long MinorFaults() {
 }
 
 std::size_t DataBytes(const mjModel* m) {
-  return static_cast<std::size_t>(m->nstack) * sizeof(mjtNum);
+  return mjcompat::StackBytes(m);
 }
 
 // a freed mjData's blocks are kept and the next mjData of the model takes them, without the

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "model/error.h"
+#include "model/mujoco_compat.h"
 #include "model/robot.h"
 #include "temp_dir.h"
 #include "test_paths.h"
@@ -53,7 +54,7 @@ class TipBoundBlockTest : public ::testing::Test {
       mj_step1(m, d.get());
       if (d->time < 0.1) {
         double f[3] = {force, 0, 0}, torque[3] = {0, 0, 0}, local[3] = {0, 0, 0.3}, world[3];
-        mju_rotVecMat(world, local, d->xmat + 9 * block_);
+        mjcompat::MulMatVec3(world, d->xmat + 9 * block_, local);
         mju_addTo3(world, d->xpos + 3 * block_);
         mj_applyFT(m, d.get(), f, torque, world, block_, d->qfrc_applied);
       }
