@@ -119,6 +119,7 @@ void PrintRoles(Robot& robot, const std::vector<int>& legs, const PoseOptions& p
 void PrintModel(const InfoOptions& options, const Robot& robot, bool floor_added) {
   const mjModel* m = robot.model();
   std::printf("mjcf %s\n", options.mjcf.c_str());
+  std::printf("mujoco %s\n", mj_versionString());
   std::printf("nq %d\nnv %d\nnu %d\n", m->nq, m->nv, m->nu);
   std::printf("mass %.3f\n", robot.TotalMass());
   std::printf("bodies %d:", m->nbody - 1);

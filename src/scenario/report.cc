@@ -56,6 +56,7 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   json["scenario"] = scenario.path;
   json["overrides"] = scenario.overrides;
   json["robot"] = scenario.robot;
+  json["mujoco_version"] = mj_versionString();  // the library the run used
   if (scenario.robot_design) {
     const HumanoidDesign& d = *scenario.robot_design;
     json["robot_design"] = {{"height", d.height},          {"mass", d.mass},

@@ -1,13 +1,17 @@
 #include "scenario/report.h"
 
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+#include <nlohmann/json.hpp>
 
 #include "scenario/expectation.h"
 #include "scenario/scenario.h"
 #include "scenario/simulation.h"
+#include "temp_dir.h"
 
 namespace hbal {
 namespace {
@@ -61,6 +65,19 @@ TEST(ReportTest, CaptureInsideComparesWhetherTheCapturePointLeft) {
   EXPECT_FALSE(passed(true, 0.2));  // left at 0.2 s
   EXPECT_TRUE(passed(false, 0.2));
   EXPECT_FALSE(passed(false, -1));
+}
+
+// summary.json names the mujoco the run used, the library's own version string (2.2.2 or 3.5.0:
+// the outcomes differ between them, docs/results.md); exact
+TEST(ReportTest, SummaryNamesTheMujocoVersion) {
+  testing::ScopedTempDir dir("report");
+  Scenario scenario;
+  scenario.name = "version";
+  WriteSummary(scenario, RunResult(), {}, dir.File("summary.json"));
+  std::ifstream file(dir.File("summary.json"));
+  const nlohmann::json json = nlohmann::json::parse(file);
+  EXPECT_EQ(json.at("mujoco_version"), std::string(mj_versionString()));
+  EXPECT_EQ(mj_version(), mjVERSION_HEADER);  // the library the header is of (rpath)
 }
 
 }  // namespace
