@@ -24,6 +24,22 @@ foreach(script info bad_input derive run safe_runs study readme test_robots own_
                    ${HBAL_SOURCE_DIR})
 endforeach()
 
+# the mujoco the build runs on (its version as the header names it: 222 is 2.2.2, 3005000 is
+# 3.5.0; 300 was 3.0.0) and a model that needs mujoco 3 (tests/robots/position_servos.xml)
+if(HBAL_MUJOCO_VERSION_HEADER LESS 1000)
+  math(EXPR mujoco_major "${HBAL_MUJOCO_VERSION_HEADER} / 100")
+  math(EXPR mujoco_minor "${HBAL_MUJOCO_VERSION_HEADER} / 10 % 10")
+  math(EXPR mujoco_patch "${HBAL_MUJOCO_VERSION_HEADER} % 10")
+else()
+  math(EXPR mujoco_major "${HBAL_MUJOCO_VERSION_HEADER} / 1000000")
+  math(EXPR mujoco_minor "${HBAL_MUJOCO_VERSION_HEADER} / 1000 % 1000")
+  math(EXPR mujoco_patch "${HBAL_MUJOCO_VERSION_HEADER} % 1000")
+endif()
+set(HBAL_MUJOCO_VERSION "${mujoco_major}.${mujoco_minor}.${mujoco_patch}")
+add_test(NAME cli.mujoco3_model
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/mujoco3_model_test.sh $<TARGET_FILE:hbal>
+                 ${HBAL_SOURCE_DIR} ${HBAL_MUJOCO_VERSION})
+
 # every scenario is a test: hbal check runs it and exits non-zero if an expectation fails.
 # scenarios/paper/ (the paper-class robot) are scenario.paper.NAME, scenarios/mujoco_humanoid/
 # (MuJoCo's humanoid) scenario.mujoco_humanoid.NAME

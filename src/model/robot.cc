@@ -10,6 +10,7 @@
 
 #include "model/error.h"
 #include "model/mjcf_textures.h"
+#include "model/mujoco3_only.h"
 #include "model/mujoco_compat.h"
 #include "model/mujoco_memory.h"
 #include "model/names.h"
@@ -105,6 +106,11 @@ Robot Robot::Load(const std::string& mjcf_path, const LoadOptions& options) {
   std::array<char, 1000> error{};
   mjModel* model = mj_loadXML(mjcf_path.c_str(), nullptr, error.data(), error.size());
   if (!model) {
+    if (!mjcompat::kMujoco3) {
+      if (auto needs = NeedsMujoco3(mjcf_path, error.data(), mj_versionString())) {
+        throw Error(*needs);
+      }
+    }
     throw Error(mjcf_path + ": " + OneLine(error.data()));
   }
   return Robot(MjModelPtr(model), mjcf_path);
@@ -120,7 +126,12 @@ Robot Robot::FromXml(const std::string& xml, const std::string& name,
   }
   std::string error;
   MjModelPtr model = CompileText(xml, vfs_file, &error);
-  if (!model) throw Error(name + ": " + error);
+  if (!model) {
+    if (!mjcompat::kMujoco3) {
+      if (auto needs = NeedsMujoco3(name, error, mj_versionString())) throw Error(*needs);
+    }
+    throw Error(name + ": " + error);
+  }
   return Robot(std::move(model), name);
 }
 
