@@ -2,7 +2,8 @@
 # builds and runs the benchmarks; prints a markdown table of medians, the ratios of issue 21 (all
 # from this one run) and writes bench/results.json. extra arguments go to google benchmark
 # (e.g. --benchmark_filter=Phi). HBAL_BUILD_DIR=DIR builds and runs in DIR (default build/,
-# through tools/build.sh).
+# through tools/build.sh; with HBAL_MUJOCO_ROOT set, against that mujoco: docs/speed.md#mujoco-35)
+# and HBAL_BENCH_OUT=FILE writes FILE instead of bench/results.json.
 # one core (taskset -c 0) for everything but what runs on threads: the rendered shoulder push
 # (its render threads, llvmpipe's and ffmpeg's) and the two-thread derivation get every core.
 set -euo pipefail
@@ -12,10 +13,12 @@ build=${HBAL_BUILD_DIR:-build}
 if [ "$build" = build ]; then
   tools/build.sh
 else
-  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release > /dev/null
+  root=()
+  [ -z "${HBAL_MUJOCO_ROOT:-}" ] || root=(-DHBAL_MUJOCO_ROOT="$(realpath "$HBAL_MUJOCO_ROOT")")
+  cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release "${root[@]}" > /dev/null
   cmake --build "$build" -j "$(nproc)" --target hbal hbal_bench > /dev/null
 fi
-out=bench/results.json
+out=${HBAL_BENCH_OUT:-bench/results.json}
 threaded='BM_ShoulderPushRealtime/render|BM_DeriveModel/k:5/threads:2'
 one_core=$(mktemp bench/results.XXXXXX.json)
 all_cores=$(mktemp bench/results.XXXXXX.json)
