@@ -123,6 +123,15 @@ inline std::size_t StackBytes(const mjModel* m) {
 #endif
 }
 
+// an mjData's stack block (2.2: stack; 3.x: its arena, whose top the stack is)
+inline void* StackBlock(mjData* d) {
+#if HBAL_MUJOCO3
+  return d->arena;
+#else
+  return d->stack;
+#endif
+}
+
 // the position stage's joint-space inertia into d->qM, mj_fullM's layout in both (3.x: mj_crb
 // fills the compressed-row d->M, mj_makeM scatters it to qM)
 inline void ComputeInertia(const mjModel* m, mjData* d) {

@@ -262,6 +262,24 @@ class WeldedHumanoid {
     *weld_error = Eigen::Map<VectorXd>(d->efc_pos, d->nefc).norm();
     return Eigen::Map<VectorXd>(d->qacc, m->nv);
   }
+  // how soft mujoco's welds were at the last Acceleration: the largest R_i / A_ii over the weld
+  // rows, R its regulariser ((1 − d)/d times its estimate of A_ii) and A = J M⁻¹ Jᵀ of its own
+  // rows J (a rotational row is half of J_C's). a row's force falls short of a rigid weld's by
+  // about R_i / (A_ii + R_i). 2.2.2 estimates every row from the body's translational inverse
+  // weight (0.449 for robot A's feet, R 4.5e-5), 3.5.0 a rotational row from the rotational one
+  // (56.9, R 5.7e-3, 127x): robot A's softness 6.7e-5 to 1.5e-4 (2.2.2), 8.0e-4 to 1.1e-3
+  // (3.5.0) at the poses below
+  double Softness(const MatrixXd& mass) const {
+    const mjModel* m = robot_->model();
+    const mjData* d = robot_->data();
+    EXPECT_FALSE(mj_isSparse(m));  // efc_J dense, row-major
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic,
+                                         Eigen::RowMajor>> j(d->efc_J, d->nefc, m->nv);
+    const MatrixXd a = j * mass.llt().solve(j.transpose());
+    double softness = 0;
+    for (int i = 0; i < d->nefc; ++i) softness = std::max(softness, d->efc_R[i] / a(i, i));
+    return softness;
+  }
 
  private:
   std::unique_ptr<Robot> robot_;
@@ -303,12 +321,14 @@ TEST_F(ConstrainedDynamicsTest, EquationSevenMatchesMujocoWithWeldedFeetAtRest) 
       double weld_error;
       VectorXd mujoco = welded.Acceleration(qpos, VectorXd::Zero(38), tau, &weld_error);
       ASSERT_LE(weld_error, 1e-12);
-      // mujoco's welds are soft: at impedance d = 0.9999, the stiffest it allows, the
-      // constraint force falls short by about (1 - d)/d = 1e-4 of what a rigid weld needs.
-      // measured: at most 8e-5 of |θ̈|; 5e-4 bounds it with margin.
+      // mujoco's welds are soft, at impedance d = 0.9999 too, the stiffest it allows (Softness).
+      // measured, |θ̈ − ours| / |θ̈| over the softness: at most 1.0 (2.2.2) and 5.1 (3.5.0);
+      // 10 bounds it with margin
       VectorXd ours = dyn.Acceleration(tau);
-      EXPECT_LE((mujoco - ours).norm(), 5e-4 * ours.norm())
-          << "mujoco " << mujoco.transpose() << "\nours " << ours.transpose();
+      const double softness = welded.Softness(dyn.M);
+      EXPECT_LE((mujoco - ours).norm(), 10 * softness * ours.norm())
+          << "softness " << softness << "\nmujoco " << mujoco.transpose() << "\nours "
+          << ours.transpose();
     }
   }
 }
@@ -333,7 +353,12 @@ TEST_F(ConstrainedDynamicsTest, WeldedMujocoInMotionOmitsTheJacobianRateTerm) {
       VectorXd ours = dyn.Acceleration(tau);
       MatrixXd x = dyn.M.llt().solve(dyn.Jc.transpose());
       VectorXd rate_term = -x * (dyn.Jc * x).llt().solve(dyn.Jcdot_qvel);
-      EXPECT_LE((mujoco - (ours - rate_term)).norm(), 1e-3 * ours.norm());
+      // the welds' softness as at rest; here the weight they carry is a larger part of the
+      // forces than the torques (2 N·m): measured at most 6.2 (2.2.2) and 29 (3.5.0) times the
+      // softness, relative to |θ̈|; 60 bounds it
+      const double softness = welded.Softness(dyn.M);
+      EXPECT_LE((mujoco - (ours - rate_term)).norm(), 60 * softness * ours.norm())
+          << "softness " << softness;
       EXPECT_GE((mujoco - ours).norm(), 0.5 * rate_term.norm());
     }
   }
