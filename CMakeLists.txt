@@ -57,12 +57,13 @@ if(HBAL_MUJOCO_VERSION_HEADER LESS 300)
 else()
   set(HBAL_MUJOCO3 ON)
 endif()
-# a library outside the system's folders is found at run time through the binaries' rpath (the
-# build's and the installed one)
+# a library outside the system's folders is found at run time through the binaries' rpath, that
+# folder alone in the build and installed (cmake's own build rpath would add an empty entry: the
+# working directory)
 get_filename_component(mujoco_library_dir "${MUJOCO_LIBRARY}" DIRECTORY)
 if(HBAL_MUJOCO_ROOT)
-  list(APPEND CMAKE_BUILD_RPATH "${mujoco_library_dir}")
-  list(APPEND CMAKE_INSTALL_RPATH "${mujoco_library_dir}")
+  set(CMAKE_INSTALL_RPATH "${mujoco_library_dir}")
+  set(CMAKE_BUILD_WITH_INSTALL_RPATH ON)
 endif()
 message(STATUS "mujoco: ${MUJOCO_LIBRARY} (mjVERSION_HEADER ${HBAL_MUJOCO_VERSION_HEADER})")
 
