@@ -76,10 +76,12 @@ if [ -n "$deps" ]; then
     chmod -R u+w "$build/deps"
     echo "$deps" > "$build/deps.from"
   fi
-  header=$build/deps/vendor/TriangleMeshDistance/TriangleMeshDistance/include/tmd/TriangleMeshDistance.h
+  header=$build/deps/vendor/TriangleMeshDistance/TriangleMeshDistance/include/tmd
+  header=$header/TriangleMeshDistance.h
   if [ -f "$header" ]; then
-    sed -i 's/for (const auto edge_count : edges_count) {/for (const auto\& edge_count : edges_count) {/' \
-      "$header"
+    copy='for (const auto edge_count : edges_count) {'
+    reference='for (const auto\& edge_count : edges_count) {'
+    sed -i "s/$copy/$reference/" "$header"
   fi
   dependency_flags=(-DCMAKE_PROJECT_mujoco_INCLUDE="$build/deps/bookworm-deps.cmake"
                     -DFETCHCONTENT_FULLY_DISCONNECTED=ON)

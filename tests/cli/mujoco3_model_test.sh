@@ -17,11 +17,13 @@ grep -qx "mujoco $version" <<<"$plain" || {
   echo "expected the line 'mujoco $version' in:"; echo "$plain"; fail=1; }
 if [ "${version%%.*}" -lt 3 ]; then
   line=$(grep -n 'dampratio=' "$model" | head -n 1 | cut -d: -f1)
-  expected="hbal: error: $model:$line: <position>'s attribute 'dampratio' needs MuJoCo 3 (this build uses MuJoCo $version; see docs/reference.md#mujoco-3)"
+  expected="hbal: error: $model:$line: <position>'s attribute 'dampratio' needs MuJoCo 3"
+  expected+=" (this build uses MuJoCo $version; see docs/reference.md#mujoco-3)"
   err=$("$hbal" info "$model" 2>&1 >/dev/null)
   code=$?
   [ "$code" -eq 1 ] || { echo "exit $code, expected 1"; fail=1; }
-  [ "$err" = "$expected" ] || { echo "stderr:"; echo "$err"; echo "expected:"; echo "$expected"; fail=1; }
+  [ "$err" = "$expected" ] || {
+    echo "stderr:"; echo "$err"; echo "expected:"; echo "$expected"; fail=1; }
 else
   out=$("$hbal" info "$model" --pose stand --contacts left_foot,right_foot) || {
     echo "info on $model failed under mujoco $version"; exit 1; }
