@@ -110,6 +110,7 @@ void PrintModel(const InfoOptions& options, const LoadedRobot& loaded) {
   const Robot& robot = loaded.robot;
   const mjModel* m = robot.model();
   std::printf("mjcf %s\n", options.mjcf.c_str());
+  std::printf("mujoco %s\n", mj_versionString());
   std::printf("nq %d\nnv %d\nnu %d\n", m->nq, m->nv, m->nu);
   std::printf("mass %.3f\n", robot.TotalMass());
   std::printf("bodies %d:", m->nbody - 1);

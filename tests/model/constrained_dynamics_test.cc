@@ -7,6 +7,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -14,6 +15,7 @@
 #include <Eigen/SVD>
 #include <gtest/gtest.h>
 
+#include "model/mujoco_compat.h"
 #include "model/robot.h"
 #include "model/tangent.h"
 #include "temp_dir.h"
@@ -73,8 +75,9 @@ TEST_F(ConstrainedDynamicsTest, TheStagesUsedGiveMujocosOwnNumbers) {
     mj_fullM(m, dense.data(), reference->qM);
     const VectorXd h = Eigen::Map<const VectorXd>(reference->qfrc_bias, m->nv) -
                        Eigen::Map<const VectorXd>(reference->qfrc_passive, m->nv);
-    const MatrixXd st =
-        Eigen::Map<const RowMatrix>(reference->actuator_moment, m->nu, m->nv).transpose();
+    std::vector<mjtNum> moment;
+    const MatrixXd st = Eigen::Map<const RowMatrix>(
+        mjcompat::DenseActuatorMoment(m, reference.get(), &moment), m->nu, m->nv).transpose();
     const ConstrainedDynamics full = Dynamics(qpos, qvel, both_feet_);
     EXPECT_TRUE(full.M == MatrixXd(dense));
     EXPECT_TRUE(full.h == h);
@@ -260,10 +263,54 @@ class WeldedHumanoid {
     *weld_error = Eigen::Map<VectorXd>(d->efc_pos, d->nefc).norm();
     return Eigen::Map<VectorXd>(d->qacc, m->nv);
   }
+  // how soft mujoco's welds were at the last Acceleration: the largest R_i / A_ii over the weld
+  // rows, R its regulariser ((1 − d)/d times its estimate of A_ii) and A = J M⁻¹ Jᵀ of its own
+  // rows J (a rotational row is half of J_C's). a row's force falls short of a rigid weld's by
+  // about R_i / (A_ii + R_i). 2.2.2 estimates every row from the body's translational inverse
+  // weight (0.449 for robot A's feet, R 4.5e-5), 3.5.0 a rotational row from the rotational one
+  // (56.9, R 5.7e-3, 127x): robot A's softness 6.7e-5 to 1.5e-4 (2.2.2), 8.0e-4 to 1.1e-3
+  // (3.5.0) at the poses below
+  double Softness(const MatrixXd& mass) const {
+    const mjModel* m = robot_->model();
+    const mjData* d = robot_->data();
+    EXPECT_FALSE(mj_isSparse(m));  // efc_J dense, row-major
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic,
+                                         Eigen::RowMajor>> j(d->efc_J, d->nefc, m->nv);
+    const MatrixXd a = j * mass.llt().solve(j.transpose());
+    double softness = 0;
+    for (int i = 0; i < d->nefc; ++i) softness = std::max(softness, d->efc_R[i] / a(i, i));
+    return softness;
+  }
 
  private:
   std::unique_ptr<Robot> robot_;
 };
+
+// mujoco 3 has J̇ itself (mj_jacDot): the hand-written J̇_C θ̇ (the bodies' accelerations from
+// cdof_dot, only along the feet's chains) is its J̇ θ̇ at each foot's origin, to round-off
+// (1e-12 of the rate's norm: a sum of ~40 terms of that size). under 2.2.2, skipped
+TEST_F(ConstrainedDynamicsTest, ContactJacobianRateIsMujoco3sJacDot) {
+  const mjModel* m = robot_.model();
+  mjData* d = robot_.data();
+  std::mt19937 rng(5);
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMatrix jacp(3, m->nv), jacr(3, m->nv);
+  for (const VectorXd& qpos : Poses()) {
+    const VectorXd qvel = RandomVector(38, 0.5, rng);
+    const ConstrainedDynamics dyn = Dynamics(qpos, qvel, both_feet_);
+    for (int i = 0; i < 2; ++i) {
+      const int foot = both_feet_[i];
+      if (!mjcompat::JacobianDot(m, d, jacp.data(), jacr.data(), d->xpos + 3 * foot, foot)) {
+        GTEST_SKIP() << "mujoco " << mj_versionString() << " has no mj_jacDot";
+      }
+      VectorXd rate(6);
+      rate << jacp * qvel, jacr * qvel;
+      EXPECT_LE((dyn.Jcdot_qvel.segment<6>(6 * i) - rate).norm(),
+                1e-12 * dyn.Jcdot_qvel.norm())
+          << dyn.Jcdot_qvel.segment<6>(6 * i).transpose() << " vs " << rate.transpose();
+    }
+  }
+}
 
 TEST_F(ConstrainedDynamicsTest, EquationSevenMatchesMujocoWithWeldedFeetAtRest) {
   std::mt19937 rng(5);
@@ -275,12 +322,14 @@ TEST_F(ConstrainedDynamicsTest, EquationSevenMatchesMujocoWithWeldedFeetAtRest) 
       double weld_error;
       VectorXd mujoco = welded.Acceleration(qpos, VectorXd::Zero(38), tau, &weld_error);
       ASSERT_LE(weld_error, 1e-12);
-      // mujoco's welds are soft: at impedance d = 0.9999, the stiffest it allows, the
-      // constraint force falls short by about (1 - d)/d = 1e-4 of what a rigid weld needs.
-      // measured: at most 8e-5 of |θ̈|; 5e-4 bounds it with margin.
+      // mujoco's welds are soft, at impedance d = 0.9999 too, the stiffest it allows (Softness).
+      // measured, |θ̈ − ours| / |θ̈| over the softness: at most 1.0 (2.2.2) and 5.1 (3.5.0);
+      // 10 bounds it with margin
       VectorXd ours = dyn.Acceleration(tau);
-      EXPECT_LE((mujoco - ours).norm(), 5e-4 * ours.norm())
-          << "mujoco " << mujoco.transpose() << "\nours " << ours.transpose();
+      const double softness = welded.Softness(dyn.M);
+      EXPECT_LE((mujoco - ours).norm(), 10 * softness * ours.norm())
+          << "softness " << softness << "\nmujoco " << mujoco.transpose() << "\nours "
+          << ours.transpose();
     }
   }
 }
@@ -305,7 +354,12 @@ TEST_F(ConstrainedDynamicsTest, WeldedMujocoInMotionOmitsTheJacobianRateTerm) {
       VectorXd ours = dyn.Acceleration(tau);
       MatrixXd x = dyn.M.llt().solve(dyn.Jc.transpose());
       VectorXd rate_term = -x * (dyn.Jc * x).llt().solve(dyn.Jcdot_qvel);
-      EXPECT_LE((mujoco - (ours - rate_term)).norm(), 1e-3 * ours.norm());
+      // the welds' softness as at rest; here the weight they carry is a larger part of the
+      // forces than the torques (2 N·m): measured at most 6.2 (2.2.2) and 29 (3.5.0) times the
+      // softness, relative to |θ̈|; 60 bounds it
+      const double softness = welded.Softness(dyn.M);
+      EXPECT_LE((mujoco - (ours - rate_term)).norm(), 60 * softness * ours.norm())
+          << "softness " << softness;
       EXPECT_GE((mujoco - ours).norm(), 0.5 * rate_term.norm());
     }
   }
@@ -437,7 +491,9 @@ TEST(EquationOfMotionFromDataTest, OneBufferFollowsModelsOfOneSizeWithOtherTrees
     RowMatrix dense(m->nv, m->nv);
     mj_fullM(m, dense.data(), d->qM);
     EXPECT_TRUE(dyn.M == MatrixXd(dense)) << "round " << round << "\n" << dyn.M;
-    const MatrixXd st = Eigen::Map<const RowMatrix>(d->actuator_moment, m->nu, m->nv).transpose();
+    std::vector<mjtNum> moment;
+    const MatrixXd st = Eigen::Map<const RowMatrix>(
+        mjcompat::DenseActuatorMoment(m, d.get(), &moment), m->nu, m->nv).transpose();
     EXPECT_TRUE(dyn.St == st) << "round " << round << "\n" << dyn.St;
   }
 }
