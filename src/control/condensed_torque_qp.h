@@ -8,8 +8,9 @@
 // what is left is a qp over the point forces (3 per contact point: 24 for two box soles), and
 // the forces λ of the model's joint couplings (free, as f without bounds or weight), whose only
 // constraints are the friction pyramids; its minimiser, expanded, is the full problem's
-// (the minimiser is unique). for W_τ = 0, no torque limit and an Sᵀ with one nonzero per
-// actuator (one joint each); otherwise TorqueOptimizer::Formulate is used.
+// (the minimiser is unique). for W_τ = 0 and an Sᵀ with one nonzero per actuator (one joint
+// each); otherwise TorqueOptimizer::Formulate is used. bounds on τ are not in it: the optimizer
+// checks its answer against them.
 #ifndef HBAL_CONTROL_CONDENSED_TORQUE_QP_H_
 #define HBAL_CONTROL_CONDENSED_TORQUE_QP_H_
 
@@ -23,6 +24,7 @@
 
 namespace hbal {
 
+struct ConstrainedDynamics;
 struct TorqueProblemTerms;
 struct TorqueWeights;
 
@@ -41,6 +43,11 @@ class CondensedTorqueQp {
  private:
   // the row of Sᵀ each actuator drives (gear_ its entry) and the rows none drives
   bool FindActuatedRows(const Eigen::MatrixXd& st);
+  // A = [J_C; M_b] (J_C's `rows`, all when null), its rows scaled, A Aᵀ and its cholesky; the
+  // count of J_C's rows in A
+  int BuildConstraintRows(const ConstrainedDynamics& dyn, const std::vector<int>* rows);
+  // whether the cholesky met no dependent row among J_C's first m
+  bool ContactRowsIndependent(int m) const;
   // a's actuated columns (a: M, or J_p and J_eq): a block of a itself when they are one run of
   // consecutive columns (no copy), else `gathered`, the copy Formulate made
   Eigen::Ref<const Eigen::MatrixXd> Actuated(const Eigen::MatrixXd& a,
@@ -53,6 +60,7 @@ class CondensedTorqueQp {
   std::vector<char> driven_;
   Eigen::VectorXd gear_, gear_inverse_;
   Eigen::MatrixXd a_;                      // A = [J_C; M_b], each row scaled to 1
+  std::vector<int> jc_rows_;               // J_C's independent rows when some depend, else empty
   Eigen::VectorXd row_scale_;
   Eigen::MatrixXd gram_;                   // A Aᵀ = L Lᵀ
   Eigen::LLT<Eigen::MatrixXd> gram_llt_;

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <utility>
 
+#include "model/mujoco_compat.h"
 #include "model/util/error.h"
 
 namespace hbal {
@@ -51,7 +52,7 @@ std::string FloorWrapperXml(const std::string& robot_file_name) {
 LoadedRobot LoadRobotWithFloor(const std::string& mjcf_path, FloorMode mode,
                                const LoadOptions& options) {
   Robot robot = Robot::Load(mjcf_path, options);
-  if (mode == FloorMode::kNone || HasFloor(robot.model())) return {std::move(robot), false};
+  if (mode == FloorMode::kNone || HasFloor(robot.model())) return {std::move(robot), false, {}};
   const std::filesystem::path path = std::filesystem::absolute(mjcf_path).lexically_normal();
   // in the robot's folder, under a name no file there has
   std::filesystem::path wrapper = path.parent_path() / "hbal_floor_wrapper.xml";
@@ -59,14 +60,14 @@ LoadedRobot LoadRobotWithFloor(const std::string& mjcf_path, FloorMode mode,
     wrapper = path.parent_path() / ("hbal_floor_wrapper_" + std::to_string(i) + ".xml");
   }
   // mujoco 2.2 holds virtual file names of up to 1000 characters
-  if (wrapper.string().size() >= mjMAXVFSNAME) {
+  if (wrapper.string().size() >= mjcompat::kMaxVfsName) {
     throw Error(mjcf_path + ": the folder's path is too long (" +
                 std::to_string(wrapper.string().size()) + " characters) to add a floor; add a "
                 "plane geom to the model, or set floor: none");
   }
   Robot wrapped = Robot::FromXml(FloorWrapperXml(path.filename().string()), mjcf_path,
                                  wrapper.string());
-  return {std::move(wrapped), true};
+  return {std::move(wrapped), true, {}};
 }
 
 }  // namespace hbal

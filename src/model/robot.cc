@@ -2,12 +2,13 @@
 
 #include <array>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <utility>
 
 #include "model/mjcf_textures.h"
+#include "model/mujoco3_only.h"
+#include "model/mujoco_compat.h"
 #include "model/util/error.h"
 #include "model/util/input_file.h"
 #include "model/util/mujoco_memory.h"
@@ -63,11 +64,10 @@ MjModelPtr CompileText(const std::string& xml, const std::string& file_name, std
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
   const char* file = file_name.c_str();
-  if (mj_makeEmptyFileVFS(vfs.get(), file, static_cast<int>(xml.size())) != 0) {
+  if (!mjcompat::AddVfsBuffer(vfs.get(), file, xml.data(), static_cast<int>(xml.size()))) {
     *error = "mujoco could not hold the model text";
     return nullptr;
   }
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), file)], xml.data(), xml.size());
   std::array<char, 1000> message{};
   mjModel* model = mj_loadXML(file, vfs.get(), message.data(), message.size());
   if (!model) *error = OneLine(message.data());
@@ -78,7 +78,7 @@ MjModelPtr CompileText(const std::string& xml, const std::string& file_name, std
 // not compile (the caller's own compile then reports what is wrong with the text)
 MjModelPtr CompileWithoutTextures(const std::string& xml, const std::string& file_name) {
   const std::string blank = BlankTextures(xml);
-  if (blank == xml || file_name.size() >= mjMAXVFSNAME) return nullptr;
+  if (blank == xml || file_name.size() >= mjcompat::kMaxVfsName) return nullptr;
   std::string error;
   try {
     return CompileText(blank, file_name, &error);
@@ -103,6 +103,11 @@ Robot Robot::Load(const std::string& mjcf_path, const LoadOptions& options) {
   std::array<char, 1000> error{};
   mjModel* model = mj_loadXML(mjcf_path.c_str(), nullptr, error.data(), error.size());
   if (!model) {
+    if (!mjcompat::kMujoco3) {
+      if (auto needs = NeedsMujoco3(mjcf_path, error.data(), mj_versionString())) {
+        throw Error(*needs);
+      }
+    }
     throw Error(mjcf_path + ": " + OneLine(error.data()));
   }
   return Robot(MjModelPtr(model), mjcf_path);
@@ -118,7 +123,12 @@ Robot Robot::FromXml(const std::string& xml, const std::string& name,
   }
   std::string error;
   MjModelPtr model = CompileText(xml, vfs_file, &error);
-  if (!model) throw Error(name + ": " + error);
+  if (!model) {
+    if (!mjcompat::kMujoco3) {
+      if (auto needs = NeedsMujoco3(name, error, mj_versionString())) throw Error(*needs);
+    }
+    throw Error(name + ": " + error);
+  }
   return Robot(std::move(model), name);
 }
 

@@ -21,6 +21,9 @@ nlohmann::json ModelSummary(const ReducedModel& model) {
   json["k"] = model.k;
   json["contacts"] = model.contacts;
   json["rank"] = model.rank;
+  // J_C's rows at the nominal pose, and the independent ones Φ is made from
+  json["constraints"] = {{"rows", model.constraints},
+                         {"independent", model.independent_constraints}};
   json["Sigma"] = std::vector<double>(model.Sigma.begin(), model.Sigma.end());
   json["G_relative_difference"] = model.G_relative_difference;
   return json;
@@ -56,6 +59,7 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   json["scenario"] = scenario.path;
   json["overrides"] = scenario.overrides;
   json["robot"] = scenario.robot;
+  json["mujoco_version"] = mj_versionString();  // the library the run used
   if (scenario.robot_design) {
     const HumanoidDesign& d = *scenario.robot_design;
     json["robot_design"] = {{"height", d.height},          {"mass", d.mass},
@@ -68,6 +72,9 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   json["fall_time"] = result.fell ? nlohmann::json(result.fall_time) : nlohmann::json(nullptr);
   json["fall_reason"] = result.fall_reason;
   json["duration"] = scenario.duration;
+  // a controller that names no contacts stands on the model's feet, found from its tree
+  json["contacts_found"] = nullptr;
+  if (!result.contacts_found.empty()) json["contacts_found"] = result.contacts_found;
   json["simulated"] = result.simulated;
   json["expectations"] = nlohmann::json::array();
   for (const ExpectationResult& e : expectations) {

@@ -159,7 +159,10 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
             render_robot->model()->opt.timestep,
             [&folder](const std::string& path) { folder.List({path}); });
       } catch (const Error& e) {
-        throw Error(scenario.path + ": render: " + e.what());  // an unknown camera, say
+        // an unknown camera: where the scenario names it
+        const int line = scenario.render.camera_line;
+        throw Error(scenario.path + (line > 0 ? ":" + std::to_string(line) : "") + ": render: " +
+                    e.what());
       }
       callbacks.on_step = [&](double time, const mjModel* m, const mjData* d,
                               const std::vector<PushArrow>& pushes) {

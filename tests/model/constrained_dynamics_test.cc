@@ -7,12 +7,15 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
+#include <Eigen/SVD>
 #include <gtest/gtest.h>
 
+#include "model/mujoco_compat.h"
 #include "model/robot.h"
 #include "model/tangent.h"
 #include "temp_dir.h"
@@ -72,8 +75,9 @@ TEST_F(ConstrainedDynamicsTest, TheStagesUsedGiveMujocosOwnNumbers) {
     mj_fullM(m, dense.data(), reference->qM);
     const VectorXd h = Eigen::Map<const VectorXd>(reference->qfrc_bias, m->nv) -
                        Eigen::Map<const VectorXd>(reference->qfrc_passive, m->nv);
-    const MatrixXd st =
-        Eigen::Map<const RowMatrix>(reference->actuator_moment, m->nu, m->nv).transpose();
+    std::vector<mjtNum> moment;
+    const MatrixXd st = Eigen::Map<const RowMatrix>(
+        mjcompat::DenseActuatorMoment(m, reference.get(), &moment), m->nu, m->nv).transpose();
     const ConstrainedDynamics full = Dynamics(qpos, qvel, both_feet_);
     EXPECT_TRUE(full.M == MatrixXd(dense));
     EXPECT_TRUE(full.h == h);
@@ -259,10 +263,54 @@ class WeldedHumanoid {
     *weld_error = Eigen::Map<VectorXd>(d->efc_pos, d->nefc).norm();
     return Eigen::Map<VectorXd>(d->qacc, m->nv);
   }
+  // how soft mujoco's welds were at the last Acceleration: the largest R_i / A_ii over the weld
+  // rows, R its regulariser ((1 − d)/d times its estimate of A_ii) and A = J M⁻¹ Jᵀ of its own
+  // rows J (a rotational row is half of J_C's). a row's force falls short of a rigid weld's by
+  // about R_i / (A_ii + R_i). 2.2.2 estimates every row from the body's translational inverse
+  // weight (0.449 for robot A's feet, R 4.5e-5), 3.5.0 a rotational row from the rotational one
+  // (56.9, R 5.7e-3, 127x): robot A's softness 6.7e-5 to 1.5e-4 (2.2.2), 8.0e-4 to 1.1e-3
+  // (3.5.0) at the poses below
+  double Softness(const MatrixXd& mass) const {
+    const mjModel* m = robot_->model();
+    const mjData* d = robot_->data();
+    EXPECT_FALSE(mj_isSparse(m));  // efc_J dense, row-major
+    const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic,
+                                         Eigen::RowMajor>> j(d->efc_J, d->nefc, m->nv);
+    const MatrixXd a = j * mass.llt().solve(j.transpose());
+    double softness = 0;
+    for (int i = 0; i < d->nefc; ++i) softness = std::max(softness, d->efc_R[i] / a(i, i));
+    return softness;
+  }
 
  private:
   std::unique_ptr<Robot> robot_;
 };
+
+// mujoco 3 has J̇ itself (mj_jacDot): the hand-written J̇_C θ̇ (the bodies' accelerations from
+// cdof_dot, only along the feet's chains) is its J̇ θ̇ at each foot's origin, to round-off
+// (1e-12 of the rate's norm: a sum of ~40 terms of that size). under 2.2.2, skipped
+TEST_F(ConstrainedDynamicsTest, ContactJacobianRateIsMujoco3sJacDot) {
+  const mjModel* m = robot_.model();
+  mjData* d = robot_.data();
+  std::mt19937 rng(5);
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMatrix jacp(3, m->nv), jacr(3, m->nv);
+  for (const VectorXd& qpos : Poses()) {
+    const VectorXd qvel = RandomVector(38, 0.5, rng);
+    const ConstrainedDynamics dyn = Dynamics(qpos, qvel, both_feet_);
+    for (int i = 0; i < 2; ++i) {
+      const int foot = both_feet_[i];
+      if (!mjcompat::JacobianDot(m, d, jacp.data(), jacr.data(), d->xpos + 3 * foot, foot)) {
+        GTEST_SKIP() << "mujoco " << mj_versionString() << " has no mj_jacDot";
+      }
+      VectorXd rate(6);
+      rate << jacp * qvel, jacr * qvel;
+      EXPECT_LE((dyn.Jcdot_qvel.segment<6>(6 * i) - rate).norm(),
+                1e-12 * dyn.Jcdot_qvel.norm())
+          << dyn.Jcdot_qvel.segment<6>(6 * i).transpose() << " vs " << rate.transpose();
+    }
+  }
+}
 
 TEST_F(ConstrainedDynamicsTest, EquationSevenMatchesMujocoWithWeldedFeetAtRest) {
   std::mt19937 rng(5);
@@ -274,12 +322,14 @@ TEST_F(ConstrainedDynamicsTest, EquationSevenMatchesMujocoWithWeldedFeetAtRest) 
       double weld_error;
       VectorXd mujoco = welded.Acceleration(qpos, VectorXd::Zero(38), tau, &weld_error);
       ASSERT_LE(weld_error, 1e-12);
-      // mujoco's welds are soft: at impedance d = 0.9999, the stiffest it allows, the
-      // constraint force falls short by about (1 - d)/d = 1e-4 of what a rigid weld needs.
-      // measured: at most 8e-5 of |θ̈|; 5e-4 bounds it with margin.
+      // mujoco's welds are soft, at impedance d = 0.9999 too, the stiffest it allows (Softness).
+      // measured, |θ̈ − ours| / |θ̈| over the softness: at most 1.0 (2.2.2) and 5.1 (3.5.0);
+      // 10 bounds it with margin
       VectorXd ours = dyn.Acceleration(tau);
-      EXPECT_LE((mujoco - ours).norm(), 5e-4 * ours.norm())
-          << "mujoco " << mujoco.transpose() << "\nours " << ours.transpose();
+      const double softness = welded.Softness(dyn.M);
+      EXPECT_LE((mujoco - ours).norm(), 10 * softness * ours.norm())
+          << "softness " << softness << "\nmujoco " << mujoco.transpose() << "\nours "
+          << ours.transpose();
     }
   }
 }
@@ -304,7 +354,12 @@ TEST_F(ConstrainedDynamicsTest, WeldedMujocoInMotionOmitsTheJacobianRateTerm) {
       VectorXd ours = dyn.Acceleration(tau);
       MatrixXd x = dyn.M.llt().solve(dyn.Jc.transpose());
       VectorXd rate_term = -x * (dyn.Jc * x).llt().solve(dyn.Jcdot_qvel);
-      EXPECT_LE((mujoco - (ours - rate_term)).norm(), 1e-3 * ours.norm());
+      // the welds' softness as at rest; here the weight they carry is a larger part of the
+      // forces than the torques (2 N·m): measured at most 6.2 (2.2.2) and 29 (3.5.0) times the
+      // softness, relative to |θ̈|; 60 bounds it
+      const double softness = welded.Softness(dyn.M);
+      EXPECT_LE((mujoco - (ours - rate_term)).norm(), 60 * softness * ours.norm())
+          << "softness " << softness;
       EXPECT_GE((mujoco - ours).norm(), 0.5 * rate_term.norm());
     }
   }
@@ -321,6 +376,91 @@ std::string TwoHingeModel(bool nested, double gear) {
          (nested ? b + "</body>" : "</body>" + b) + R"(</body></worldbody><actuator>
     <motor joint="ja" gear=")" + std::to_string(gear) + R"("/>
     <motor joint="jb" gear=")" + std::to_string(2 * gear) + R"("/></actuator></mujoco>)";
+}
+
+// Φ another way: a null-space basis Z of J_C (its right singular vectors past its rank),
+// Φ = Z (Zᵀ M Z)⁻¹ Zᵀ (METHOD.md), which needs no independent rows
+MatrixXd NullSpacePhi(const ConstrainedDynamics& dyn) {
+  Eigen::JacobiSVD<MatrixXd> svd(dyn.Jc, Eigen::ComputeFullV);
+  svd.setThreshold(1e-9);
+  const MatrixXd z = svd.matrixV().rightCols(dyn.Jc.cols() - svd.rank());
+  return z * (z.transpose() * dyn.M * z).ldlt().solve(z.transpose());
+}
+
+// legs of five joints (no ankle roll, tests/robots/five_joint_legs.xml), soles flat, knees bent
+class FiveJointLegsTest : public ::testing::Test {
+ protected:
+  FiveJointLegsTest()
+      : robot_(Robot::Load(testing::RepoPath("tests/robots/five_joint_legs.xml"))) {
+    feet_ = robot_.BodyIds({"left_foot", "right_foot"});
+    bent_ = Eigen::Map<const VectorXd>(robot_.model()->qpos0, robot_.nq());
+    for (const char* side : {"left", "right"}) {
+      const std::string s = side;
+      Set(s + "_hip_pitch", -0.15);
+      Set(s + "_knee", 0.3);
+      Set(s + "_ankle_pitch", -0.15);
+    }
+  }
+  void Set(const std::string& joint, double value) {
+    bent_[robot_.model()->jnt_qposadr[mj_name2id(robot_.model(), mjOBJ_JOINT, joint.c_str())]] =
+        value;
+  }
+
+  Robot robot_;
+  std::vector<int> feet_;
+  VectorXd bent_;
+};
+
+TEST_F(FiveJointLegsTest, TheFeetsRowsHaveRankElevenAndPhiIsTheNullSpaceFormula) {
+  const mjModel* m = robot_.model();
+  std::mt19937 rng(5);
+  // a velocity the contacts allow: a random one less its part in J_C's row space
+  const ConstrainedDynamics at_rest = ComputeConstrainedDynamics(
+      m, robot_.data(), bent_, VectorXd::Zero(m->nv), feet_, DynamicsTerms::kEquationOfMotion);
+  VectorXd qvel = RandomVector(m->nv, 0.3, rng);
+  qvel -= at_rest.Jc.completeOrthogonalDecomposition().solve(at_rest.Jc * qvel);
+  const ConstrainedDynamics dyn =
+      ComputeConstrainedDynamics(m, robot_.data(), bent_, qvel, feet_);
+  // one of the 12 rows depends on the others: the lateral force through both hips' centres
+  ASSERT_EQ(dyn.Jc.rows(), 12);
+  EXPECT_EQ(dyn.dependent_rows.size(), 1u);
+  Eigen::JacobiSVD<MatrixXd> svd(dyn.Jc);
+  svd.setThreshold(1e-9);
+  EXPECT_EQ(svd.rank(), 11);
+  EXPECT_EQ(IndependentRows(dyn.Jc).size(), 11u);
+  // 1e-9 of Φ's largest entry: the two formulas' round-off (J_C's singular values span 1e-2..1e1)
+  const MatrixXd reference = NullSpacePhi(dyn);
+  EXPECT_LT((dyn.Phi - reference).cwiseAbs().maxCoeff(), 1e-9 * reference.cwiseAbs().maxCoeff());
+  // n − 11 non-zero eigenvalues, and Φ J_Cᵀ = 0 on all 12 rows
+  EXPECT_EQ(SymmetricRank(dyn.Phi), m->nv - 11);
+  EXPECT_LT((dyn.Phi * dyn.Jc.transpose()).cwiseAbs().maxCoeff(), 1e-9);
+  // φ keeps the independent rows' contact: J_C θ̈ + J̇_C θ̇ = 0 at θ̈ = Φ Sᵀ τ + φ (eq. 7), any
+  // τ (the dependent row's J̇_C θ̇ is the others' only to first order in the pose: a motion that
+  // rolls the pelvis parts the two hips' lines), to 1e-9 of the largest term
+  const VectorXd tau = RandomVector(m->nu, 5, rng);
+  const VectorXd qacc = dyn.Acceleration(tau);
+  const std::vector<int> rows = IndependentRows(dyn.Jc);
+  const VectorXd residual = dyn.Jc(rows, Eigen::all) * qacc + dyn.Jcdot_qvel(rows);
+  EXPECT_LT(residual.cwiseAbs().maxCoeff(),
+            1e-9 * std::max((dyn.Jc * qacc).cwiseAbs().maxCoeff(),
+                            dyn.Jcdot_qvel.cwiseAbs().maxCoeff()));
+}
+
+TEST(DependentRowsTest, ARowInTheSpanOfTheRowsBeforeItIsDependent) {
+  // rows 0 and 1 independent, row 2 = row 0 + row 1, row 3 zero, row 4 a new direction tilted
+  // 0.1° from row 0: 3e-6 of sin² is below kDependentRow (1e-4), so it depends too
+  MatrixXd a = MatrixXd::Zero(6, 4);
+  a.row(0) << 1, 0, 0, 0;
+  a.row(1) << 0, 2, 0, 0;
+  a.row(2) = a.row(0) + a.row(1);
+  const double tilt = 0.1 * M_PI / 180;
+  a.row(4) << std::cos(tilt), 0, std::sin(tilt), 0;
+  a.row(5) << 0, 0, 0, 3;
+  EXPECT_EQ(DependentRows(a * a.transpose()), (std::vector<int>{2, 3, 4}));
+  EXPECT_EQ(IndependentRows(a), (std::vector<int>{0, 1, 5}));
+  // tilted 5°, sin² = 7.6e-3: independent
+  a.row(4) << std::cos(50 * tilt), 0, std::sin(50 * tilt), 0;
+  EXPECT_EQ(IndependentRows(a), (std::vector<int>{0, 1, 4, 5}));
 }
 
 TEST(EquationOfMotionFromDataTest, OneBufferFollowsModelsOfOneSizeWithOtherTrees) {
@@ -351,7 +491,9 @@ TEST(EquationOfMotionFromDataTest, OneBufferFollowsModelsOfOneSizeWithOtherTrees
     RowMatrix dense(m->nv, m->nv);
     mj_fullM(m, dense.data(), d->qM);
     EXPECT_TRUE(dyn.M == MatrixXd(dense)) << "round " << round << "\n" << dyn.M;
-    const MatrixXd st = Eigen::Map<const RowMatrix>(d->actuator_moment, m->nu, m->nv).transpose();
+    std::vector<mjtNum> moment;
+    const MatrixXd st = Eigen::Map<const RowMatrix>(
+        mjcompat::DenseActuatorMoment(m, d.get(), &moment), m->nu, m->nv).transpose();
     EXPECT_TRUE(dyn.St == st) << "round " << round << "\n" << dyn.St;
   }
 }
