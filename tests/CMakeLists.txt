@@ -81,4 +81,9 @@ if(HBAL_MUJOCO3)
   set_tests_properties(scenario.test_robots.stand_mesh_feet PROPERTIES
                        PASS_REGULAR_EXPRESSION
                        "stand_mesh_feet: foot_tilt_max = 0\\.05[0-9]*, limit 0\\.005")
+else()
+  # position servos with dampratio: under 2.2.2 the one line naming the attribute and its line
+  set_tests_properties(scenario.test_robots.push_position_servos PROPERTIES
+                       PASS_REGULAR_EXPRESSION
+                       "position_servos\\.xml:[0-9]+: <position>'s attribute 'dampratio' needs")
 endif()

@@ -2,8 +2,8 @@
      servos (kp 300 N m/rad) whose damping is given as a ratio of critical damping
      (dampratio, MuJoCo 3 only). for the version tests: under MuJoCo 3 it loads
      (tests/cli/mujoco3_model_test.sh); under 2.2.2 it is the one-line error "needs MuJoCo 3".
-     standing and pushing it under torque control waits for the position servos' support
-     (issue 33, item 5). -->
+     under 3.x it stands and takes a push with its servos made motors (push_position_servos.yaml,
+     actuators: torque). -->
 <mujoco model="position_servos">
   <compiler angle="radian" autolimits="true" inertiafromgeom="false"/>
   <option timestep="0.001" gravity="0 0 -9.81"/>
