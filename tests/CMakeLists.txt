@@ -63,6 +63,21 @@ foreach(file ${scenario_files})
   set_tests_properties(sentinel.${name} PROPERTIES TIMEOUT 900)
 endforeach()
 
+# the outcomes the paper ties to the model order (tests/cli/order_sentinel_test.sh): each
+# scenario of a pair run at its pair's k must fail its own expectations. the shoulder pair
+# (k = 2 falls, k = 5 recovers). the torso pair (the paper: k = 2 cannot reach, k = 5 does) is
+# not here: both orders reach it under θ_ref = the nominal pose (docs/results.md, "The eighth
+# outcome"), so its sentinel would fail
+foreach(pair "push_shoulder_k2;push_shoulder_k5" "push_shoulder_k5;push_shoulder_k2")
+  list(GET pair 0 scenario)
+  list(GET pair 1 other)
+  add_test(NAME sentinel.order.paper_${scenario}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/order_sentinel_test.sh $<TARGET_FILE:hbal>
+                   ${HBAL_SOURCE_DIR}/scenarios/paper/${scenario}.yaml
+                   ${HBAL_SOURCE_DIR}/scenarios/paper/${other}.yaml)
+  set_tests_properties(sentinel.order.paper_${scenario} PROPERTIES TIMEOUT 900)
+endforeach()
+
 # the small test robots' scenarios (capsule and mesh feet): scenario.test_robots.NAME
 file(GLOB test_robot_scenarios CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/*.yaml)
 foreach(file ${test_robot_scenarios})

@@ -3,7 +3,7 @@
 
 the study file's `figure` chooses it: a line plot over one axis (x), a heat map over two (x, y)
 or a polar envelope over a direction axis (angle, degrees); `series` draws one curve per value
-of another axis; `value` is the plotted column (a recorded path, or "limit" for a bisection),
+of another axis (a heat map per value, side by side, for a heat map); `value` is the plotted column (a recorded path, or "limit" for a bisection),
 times `scale`; `mark` a reference (a line, or a circle on the polar plot)."""
 import json
 import math
@@ -72,7 +72,9 @@ def heatmap(ax, rows, figure):
         grid[ys.index(r[figure["y"]])][xs.index(r[figure["x"]])] = math.nan if v is None else v
     image = ax.imshow(grid, origin="lower", aspect="auto", cmap="viridis",
                       extent=(-0.5, len(xs) - 0.5, -0.5, len(ys) - 0.5))
-    ax.set_xticks(range(len(xs)), [str(x) for x in xs])
+    long = max(len(str(x)) for x in xs) > 8
+    ax.set_xticks(range(len(xs)), [str(x) for x in xs], rotation=70 if long else 0,
+                  fontsize=6 if long else None)
     ax.set_yticks(range(len(ys)), [str(y) for y in ys], fontsize=8)
     ax.set_xlabel(figure["x"])
     ax.set_ylabel(figure["y"])
@@ -101,9 +103,18 @@ def main():
         results = json.load(f)
     figure = results["figure"]
     rows = [r for r in results["rows"] if r.get("error") is None and "folder" in r]
-    fig = plt.figure(figsize=(7.5, 5.5))
-    ax = fig.add_subplot(projection="polar" if figure["type"] == "polar" else None)
-    {"line": line, "heatmap": heatmap, "polar": polar}[figure["type"]](ax, rows, figure)
+    if figure["type"] == "heatmap" and figure["series"]:
+        # a heat map per value of the series axis, side by side
+        groups = series_of(rows, figure)
+        fig = plt.figure(figsize=(4.5 * len(groups) + 1, 5.5))
+        for i, (name, group) in enumerate(groups.items()):
+            ax = fig.add_subplot(1, len(groups), i + 1)
+            heatmap(ax, group, figure)
+            ax.set_title(f"{figure['series']} {name}", fontsize=9)
+    else:
+        fig = plt.figure(figsize=(7.5, 5.5))
+        ax = fig.add_subplot(projection="polar" if figure["type"] == "polar" else None)
+        {"line": line, "heatmap": heatmap, "polar": polar}[figure["type"]](ax, rows, figure)
     fig.suptitle(figure["title"] or f"study {results['study']}", fontsize=10)
     fig.tight_layout()
     temporary = figure_path + ".tmp.png"

@@ -130,10 +130,13 @@ void BalanceController::Step(const mjData* measured, bool forwarded, ControlStep
     step.mpc_fallback = planned.fallback;
   }
 
-  // eq. (31) with θ̇_ref = θ̈_ref = 0
+  // eq. (31), θ̇_ref = θ̈_ref = 0 unless a path set them
   TorqueProblemTerms& terms = terms_;
   PoseDifference(m_, measured->qpos, reference_.data(), &pose_offset_);
   terms.qacc_star = parameters_.kp * pose_offset_ - parameters_.kd * qvel;
+  if (reference_qvel_.size() > 0) {
+    terms.qacc_star += parameters_.kd * reference_qvel_ + reference_qacc_;
+  }
   terms.u_star = step.u_star;
 
   // the kinematics and dynamics at (θ, θ̇): the measured data's own, or redone on scratch_

@@ -67,8 +67,19 @@ class BalanceController {
   // the stepping ramp changes the contact weights; default W_c for each contact
   void set_contact_weights(const Eigen::VectorXd& w_c) { terms_.w_c = w_c; }
   const Eigen::VectorXd& contact_weights() const { return terms_.w_c; }
-  // the reference pose of eq. (31), θ₀ of the model unless set
-  void set_reference_pose(const Eigen::VectorXd& qpos) { reference_ = qpos; }
+  // θ_ref of eq. (31), θ₀ of the model unless set, with θ̇_ref = θ̈_ref = 0
+  void set_reference_pose(const Eigen::VectorXd& qpos) {
+    reference_ = qpos;
+    reference_qvel_.resize(0);
+    reference_qacc_.resize(0);
+  }
+  // θ_ref, θ̇_ref and θ̈_ref of eq. (31) (a path: control/reference_path.h)
+  void set_reference(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel,
+                     const Eigen::VectorXd& qacc) {
+    reference_ = qpos;
+    reference_qvel_ = qvel;
+    reference_qacc_ = qacc;
+  }
 
   // logs every qp and its solution (nullptr: none)
   void set_qp_log(std::vector<LoggedQp>* log) { optimizer_.set_log(log); }
@@ -95,6 +106,7 @@ class BalanceController {
   Observer observer_;
   TorqueOptimizer optimizer_;
   Eigen::VectorXd reference_;
+  Eigen::VectorXd reference_qvel_, reference_qacc_;  // empty: zero
   Eigen::VectorXd last_tau_;
   int failed_solves_ = 0;
   // the tick's buffers: θ ⊖ θ₀ (then θ_ref ⊖ θ), the dynamics, the qp's terms (whose W_c per

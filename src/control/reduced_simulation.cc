@@ -24,4 +24,13 @@ const Eigen::VectorXd& ReducedSimulation::Step() {
   return x_;
 }
 
+const Eigen::VectorXd& ReducedSimulation::Step(const Eigen::VectorXd& w) {
+  u_ = -K_ * observer_.Correct(x_.head(k_));
+  observer_.Predict(u_);
+  const DiscreteModel& model = observer_.model();
+  u_total_ = u_ + w;
+  x_ = model.Ad * x_ + model.Bd * u_total_;
+  return x_;
+}
+
 }  // namespace hbal

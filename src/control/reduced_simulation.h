@@ -21,6 +21,10 @@ class ReducedSimulation {
   void Reset(const Eigen::VectorXd& x0);
   // one period; returns the state after it
   const Eigen::VectorXd& Step();
+  // the same with a disturbance w acting beside u through B (a push: w = Ûᵀ J_pᵀ F, its
+  // generalised force in the reduced coordinates as eq. (28) maps Sᵀδτ); the observer, like the
+  // robot's, does not know it
+  const Eigen::VectorXd& Step(const Eigen::VectorXd& w);
 
   const Eigen::VectorXd& state() const { return x_; }
   const Eigen::VectorXd& input() const { return u_; }
@@ -29,7 +33,7 @@ class ReducedSimulation {
   int k_;
   Eigen::MatrixXd K_;
   Observer observer_;
-  Eigen::VectorXd x_, u_;
+  Eigen::VectorXd x_, u_, u_total_;
 };
 
 }  // namespace hbal

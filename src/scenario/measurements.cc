@@ -77,6 +77,23 @@ void RecordJointLimits(const mjModel* m, const mjData* d, double time, double dt
   }
 }
 
+void AppliedGeneralizedForce(const mjModel* m, mjData* d, Eigen::VectorXd* qfrc) {
+  qfrc->setZero(m->nv);
+  for (int b = 1; b < m->nbody; ++b) {
+    const double* xfrc = d->xfrc_applied + 6 * b;
+    if (xfrc[0] == 0 && xfrc[1] == 0 && xfrc[2] == 0 && xfrc[3] == 0 && xfrc[4] == 0 &&
+        xfrc[5] == 0) {
+      continue;
+    }
+    mj_applyFT(m, d, xfrc, xfrc + 3, d->xipos + 3 * b, b, qfrc->data());
+  }
+}
+
+double RunawayTorque(const mjModel* m, const mjData* d) {
+  const double g = Eigen::Map<const Eigen::Vector3d>(m->opt.gravity).norm();
+  return 10 * mj_getTotalmass(m) * g * std::abs(d->subtree_com[2]);
+}
+
 std::string FallReason(const mjModel* m, const mjData* d, const std::set<int>& feet,
                        int root_body, double minimum_height) {
   for (int i = 0; i < d->ncon; ++i) {

@@ -61,6 +61,16 @@ void RecordTorqueBounds(const mjModel* m, const ActuatorBounds& bounds, const Ei
 void RecordJointLimits(const mjModel* m, const mjData* d, double time, double dt,
                        std::vector<JointLimitEvent>* events);
 
+// the generalised force (nv) of the forces and torques in d->xfrc_applied, as mujoco applies
+// them (at each body's com), into qfrc: a push's J_pᵀ F
+void AppliedGeneralizedForce(const mjModel* m, mjData* d, Eigen::VectorXd* qfrc);
+
+// N·m: ten times the torque that holds the whole robot's weight at its com's height, m·|g|·h
+// (h: the com's z at d's kinematics, over the floor at z = 0). no joint balancing a robot needs
+// that much (robot A's largest in any scenario, fallen or not, is 324 N·m of its bound's
+// 6.2 kN·m): a torque past it is the controller following a simulation that diverges
+double RunawayTorque(const mjModel* m, const mjData* d);
+
 // why the robot fell, or empty: a body other than the feet touches the floor, or the root body
 // is below `minimum_height`
 std::string FallReason(const mjModel* m, const mjData* d, const std::set<int>& feet,

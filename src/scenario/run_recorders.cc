@@ -154,9 +154,13 @@ class TorqueBounds : public Measurement {
   }
 };
 
-// the largest |τ| the controllers applied, its actuator and when
+// the largest |τ| the controllers applied, its actuator and when; and when a |τ| first passed
+// the runaway bound (simulation.h): a fall after that is the simulation diverging, said so
 class TorqueRecorder : public Recorder {
  public:
+  void Start(const RunStart& start, RunResult* result) override {
+    result->torque_runaway_bound = RunawayTorque(start.m, start.d);
+  }
   void Control(const ControlView& period, RunResult* result) override {
     if (!period.controlled) return;
     int actuator = 0;
@@ -166,6 +170,20 @@ class TorqueRecorder : public Recorder {
       result->torque_max_actuator = ObjectName(period.m, mjOBJ_ACTUATOR, actuator, "actuator");
       result->torque_max_time = period.time;
     }
+    if (result->torque_runaway_time < 0 && !(tau_max <= result->torque_runaway_bound)) {
+      result->torque_runaway_time = period.time;
+    }
+  }
+  void End(const RunEnd&, RunResult* result) override {
+    const double runaway = result->torque_runaway_time;
+    if (!result->fell || runaway < 0 || runaway > result->fall_time) return;
+    char reason[160];
+    std::snprintf(reason, sizeof(reason),
+                  "the simulation diverged: torques past %.3g N·m from %.3f s",
+                  result->torque_runaway_bound, runaway);
+    const std::string was = result->fall_reason;
+    result->fall_reason = reason;
+    if (was != "the simulation diverged") result->fall_reason += " (then " + was + ")";
   }
 };
 
@@ -175,9 +193,12 @@ class TorqueMax : public Measurement {
     return std::make_unique<TorqueRecorder>();
   }
   void Summarise(const Scenario&, const RunResult& result, nlohmann::json* summary) const override {
-    (*summary)["torque_max"] = {{"value", result.torque_max},
-                                {"actuator", result.torque_max_actuator},
-                                {"time", RoundedSeconds(result.torque_max_time)}};
+    (*summary)["torque_max"] = {
+        {"value", result.torque_max},
+        {"actuator", result.torque_max_actuator},
+        {"time", RoundedSeconds(result.torque_max_time)},
+        {"runaway_bound", result.torque_runaway_bound},
+        {"runaway_time", TimeOrNull(result.torque_runaway_time)}};
   }
 };
 

@@ -140,6 +140,43 @@ void ResolveInitialPose(const Scenario& scenario, RunSetup* setup) {
   }
 }
 
+// a pose of reference_pose: `nominal` (controller i's), `initial`, an earlier controller's name,
+// a keyframe or a pose generated from any of those
+Eigen::VectorXd ReferenceQpos(const Scenario& scenario, RunSetup* setup, size_t i,
+                              const PoseRef& pose) {
+  const Eigen::VectorXd& nominal = setup->models[i].qpos0;
+  if (!pose.generated && pose.keyframe == "nominal") return nominal;
+  if (!pose.generated && pose.keyframe == "initial") return setup->initial_qpos;
+  std::vector<std::pair<std::string, Eigen::VectorXd>> named = {{"nominal", nominal},
+                                                                {"initial", setup->initial_qpos}};
+  for (size_t j = 0; j < i; ++j) named.emplace_back(scenario.controllers[j].name,
+                                                    setup->models[j].qpos0);
+  return ResolvePose(setup->robot, pose, setup->contact_names[i], named, StandOf(scenario));
+}
+
+// θ_ref of eq. (31) per controller: the nominal pose unless reference_pose says otherwise; a
+// pose held is set on the controller, a path is the run's to follow (simulation.cc)
+void ResolveReferences(const Scenario& scenario, RunSetup* setup) {
+  const mjModel* m = setup->robot.model();
+  setup->references.resize(scenario.controllers.size());
+  for (size_t i = 0; i < scenario.controllers.size(); ++i) {
+    const ControllerSpec& spec = scenario.controllers[i];
+    if (spec.reference_pose.IsNominal()) continue;
+    try {
+      const ReferencePoseSpec& reference = spec.reference_pose;
+      const Eigen::VectorXd to = ReferenceQpos(scenario, setup, i, reference.to);
+      const Eigen::VectorXd from = reference.duration > 0
+                                       ? ReferenceQpos(scenario, setup, i, reference.from)
+                                       : to;
+      setup->references[i] = ReferencePath(m, from, to, reference.duration);
+      if (reference.duration == 0) setup->controllers[i].set_reference_pose(to);
+    } catch (const Error& e) {
+      FailAt(scenario, spec.reference_pose.line,
+             "controller '" + spec.name + "': reference_pose: " + e.what());
+    }
+  }
+}
+
 }  // namespace
 
 void FailAt(const Scenario& scenario, int line, const std::string& message) {
@@ -167,6 +204,7 @@ RunSetup BuildRunSetup(const Scenario& scenario,
   BuildControllers(scenario, &setup);
   ResolveBodies(scenario, &setup);
   ResolveInitialPose(scenario, &setup);
+  ResolveReferences(scenario, &setup);
   return setup;
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "control/balance_controller.h"
+#include "control/reference_path.h"
 #include "model/floor.h"
 #include "model/robot.h"
 #include "qp/qp.h"
@@ -46,6 +47,9 @@ struct RunSetup {
   Eigen::VectorXd initial_qpos;                // the scenario's initial pose, resolved
   std::vector<Eigen::Vector3d> nominal_coms;   // the com at each controller's nominal pose
   std::optional<ControllerSequence> sequence;
+  // per controller, θ_ref of eq. (31) when it is a path (reference_pose: {to, duration});
+  // otherwise not moving (a pose held is set on the controller)
+  std::vector<ReferencePath> references;
 };
 
 // throws Error naming the scenario file and line for names and orders the robot lacks;

@@ -45,9 +45,28 @@ constexpr int kMaxSamples = 10000;
 // nv - 6 or less, bounds it far more)
 constexpr int kMaxOrder = (kMaxSamples - 2) / 2;
 
+// θ_ref of eq. (31) for a controller (`reference_pose:`): `to` held, or with duration > 0 a
+// path from `from` to `to` over that many seconds from the controller's start
+// (control/reference_path.h). a pose here may also be `nominal` (the controller's nominal
+// pose) or `initial` (the scenario's initial pose); the default is the nominal pose held
+struct ReferencePoseSpec {
+  PoseRef from;
+  PoseRef to;
+  double duration = 0;  // s
+  int line = 0;
+  ReferencePoseSpec() {
+    from.keyframe = "initial";
+    to.keyframe = "nominal";
+  }
+  bool IsNominal() const {
+    return duration == 0 && !to.generated && to.keyframe == "nominal";
+  }
+};
+
 struct ControllerSpec {
   std::string name = "balance";
-  PoseRef nominal_pose;                    // θ₀ of the model and θ_ref of eq. (31)
+  PoseRef nominal_pose;                    // θ₀ of the model (θ_ref of eq. (31) by default)
+  ReferencePoseSpec reference_pose;        // θ_ref of eq. (31)
   // the contact bodies, 6 constraints each; empty: the model's feet, found from its tree
   // (model/contact_bodies.h)
   std::vector<std::string> contacts;

@@ -97,6 +97,24 @@ PoseRef ReadPose(const YAML::Node& node, const std::string& file, const std::str
   return pose;
 }
 
+// reference_pose: a pose (nominal, initial, a keyframe or a pose spec), or a path
+// {from: POSE, to: POSE, duration: T}
+ReferencePoseSpec ReadReferencePose(const YAML::Node& node, const std::string& file) {
+  ReferencePoseSpec reference;
+  reference.line = node.Mark().line + 1;
+  if (!node.IsMap() || !node["to"]) {
+    reference.to = ReadPose(node, file, "reference_pose");
+    return reference;
+  }
+  MapReader r(node, file, "'reference_pose'");
+  if (r.Has("from")) reference.from = ReadPose(r.Get("from"), file, "reference_pose.from");
+  reference.to = ReadPose(r.Get("to"), file, "reference_pose.to");
+  if (!r.Has("duration")) r.Fail(node, "'reference_pose' with 'to' needs 'duration' (s)");
+  r.ReadPositive("duration", &reference.duration);
+  r.RejectUnknownKeys();
+  return reference;
+}
+
 // an lqr weight: one number for every mode, or a list of `order` numbers, one per mode
 void ReadWeight(MapReader& r, const std::string& key, bool positive, int order, double* scalar,
                 std::vector<double>* per_mode) {
@@ -174,6 +192,9 @@ ControllerSpec ReadController(const YAML::Node& node, const std::string& file) {
   r.ReadString("name", &spec.name);
   if (r.Has("nominal_pose")) {
     spec.nominal_pose = ReadPose(r.Get("nominal_pose"), file, "nominal_pose");
+  }
+  if (r.Has("reference_pose")) {
+    spec.reference_pose = ReadReferencePose(r.Get("reference_pose"), file);
   }
   if (r.Has("contacts")) {
     spec.contacts = r.Strings(r.Get("contacts"), "contacts");

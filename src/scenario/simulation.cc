@@ -122,6 +122,7 @@ class Loop {
     controlled_ = !result_.fell;
     if (controlled_) {
       controller_->set_contact_weights(spec.parameters.w_c * setup_.sequence->weight_scale());
+      FollowReference();
     }
     const bool checked = controlled_ && solver_check_.Due(step);
     if (checked && !callbacks_.qp_log) controller_->set_qp_log(&check_log_);
@@ -135,6 +136,11 @@ class Loop {
     if (checked && !callbacks_.qp_log) controller_->set_qp_log(nullptr);
     SetMotorForces(m_, control_.tau, d_);
     arrows_ = ApplyPushes(m_, d_, scenario_.pushes, setup_.push_bodies, time_);
+    // the push as the reduced model's disturbance (eq. 28's map of a generalised force)
+    if (!arrows_.empty()) {
+      AppliedGeneralizedForce(m_, d_, &push_qfrc_);
+      push_w_.noalias() = model_->U.transpose() * push_qfrc_;
+    }
     const auto step2_start = std::chrono::steady_clock::now();
     mj_step2(m_, d_);
     const double step_us = step1_us + MicrosecondsSince(step2_start);
@@ -163,7 +169,11 @@ class Loop {
   // the feet's forces; the running controller's reduced model runs one period on
   StepView Measure(long step) {
     q_reduced_ = reduced_->state().head(model_->k);
-    reduced_->Step();
+    if (arrows_.empty()) {
+      reduced_->Step();
+    } else {
+      reduced_->Step(push_w_);
+    }
     capture_ = MeasureCapturePoint(m_, d_, controller_->surfaces(), result_.capture_omega,
                                    &capture_surfaces_);
     forces_ = MeasureFootForces(m_, d_, setup_.foot_list);
@@ -200,6 +210,7 @@ class Loop {
     }
     active_ = sequence.current();
     controller_ = &setup_.controllers[active_];
+    reference_start_ = -1;  // its reference path, if any, from its first period
     controller_->Reset(d_);
     reduced_ = StartReducedSimulation(*controller_, scenario_.controllers[active_], m_, d_);
     return SwitchView{time_, active_, controller_->model()};
@@ -226,6 +237,16 @@ class Loop {
   const std::vector<PushArrow>& arrows() const { return arrows_; }
 
  private:
+  // θ_ref of eq. (31) on its path (reference_pose: {to, duration}), from the running
+  // controller's first period
+  void FollowReference() {
+    const ReferencePath& path = setup_.references[active_];
+    if (!path.moving()) return;
+    if (reference_start_ < 0) reference_start_ = time_;
+    path.At(m_, time_ - reference_start_, &reference_qpos_, &reference_qvel_, &reference_qacc_);
+    controller_->set_reference(reference_qpos_, reference_qvel_, reference_qacc_);
+  }
+
   void Fall(const std::string& reason) {
     result_.fell = true;
     result_.fall_time = time_;
@@ -247,6 +268,8 @@ class Loop {
   std::vector<LoggedQp> check_log_;  // the checked step's problem, without callbacks.qp_log
   int active_ = 0;
   BalanceController* controller_ = nullptr;
+  double reference_start_ = 0;  // s: when the running controller's reference path started
+  Eigen::VectorXd reference_qpos_, reference_qvel_, reference_qacc_;
   // the running controller's reduced model under its lqr and observer, from the state it
   // started at
   std::unique_ptr<ReducedSimulation> reduced_;
@@ -258,6 +281,7 @@ class Loop {
   ControlStep control_;
   PassiveScratch passive_;
   std::vector<PushArrow> arrows_;
+  Eigen::VectorXd push_qfrc_, push_w_;  // the pushes' J_pᵀ F and Ûᵀ J_pᵀ F, while they act
   Eigen::VectorXd q_reduced_;
   CapturePoint capture_;
   std::vector<ContactSurface> capture_surfaces_;  // the controller's, carried to the step

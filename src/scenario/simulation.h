@@ -93,6 +93,10 @@ struct RunResult {
   double torque_max = 0;
   std::string torque_max_actuator;
   double torque_max_time = 0;
+  // N·m: a |τ| past this is a controller running away with a diverging simulation, not a
+  // balance (RunawayTorque); when one first passed it while controlled, −1: never
+  double torque_runaway_bound = 0;
+  double torque_runaway_time = -1;
   std::vector<PushBound> push_bounds;  // per push, its ankle-strategy bound (measurements.h)
   // the com's capture point (measurements.h) against the running controller's support polygon,
   // while controlled

@@ -116,5 +116,33 @@ TEST(ReducedSimulationTest, TheDiscreteLoopFollowsTheContinuousOneToOrderDt) {
   }
 }
 
+TEST(ReducedSimulationTest, ADisturbanceActsThroughBAndTheObserverDoesNotSeeIt) {
+  // from the same state, one period with w and one without: the states part by Bd·w exactly
+  // (the same u, since the observer knows only u), to round-off of 1e-15
+  const ScalarMode mode;
+  const double dt = 1e-3;
+  ReducedSimulation pushed(mode.A, mode.B, mode.lqr, dt, -40, -60);
+  ReducedSimulation plain(mode.A, mode.B, mode.lqr, dt, -40, -60);
+  VectorXd x0(2);
+  x0 << 0.05, 0.0;
+  pushed.Reset(x0);
+  plain.Reset(x0);
+  const VectorXd w = VectorXd::Constant(1, 30.0);  // a 30 N·m-like generalised force
+  pushed.Step(w);
+  plain.Step();
+  MatrixXd ad, bd;
+  ZeroOrderHold(mode.A, mode.B, dt, &ad, &bd);
+  EXPECT_EQ(pushed.input(), plain.input());
+  EXPECT_LE((pushed.state() - plain.state() - bd * w).cwiseAbs().maxCoeff(), 1e-15);
+  // a zero disturbance is no disturbance, to the bit
+  ReducedSimulation zero(mode.A, mode.B, mode.lqr, dt, -40, -60);
+  zero.Reset(x0);
+  zero.Step(VectorXd::Zero(1));
+  ReducedSimulation again(mode.A, mode.B, mode.lqr, dt, -40, -60);
+  again.Reset(x0);
+  again.Step();
+  EXPECT_EQ(zero.state(), again.state());
+}
+
 }  // namespace
 }  // namespace hbal
