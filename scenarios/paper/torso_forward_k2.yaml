@@ -2,6 +2,9 @@
 # the upper torso bent 0.5 rad forward, k = 2. paper: cannot reach it. ours reaches it, on every
 # robot and at every angle from 0.3 to 1.0 rad (docs/robot_designs.md): eq. (31) tracks every
 # joint to the target whatever k, and without that tracking (w_a 1e-3) it falls at 0.35 s.
+# no reading of eq. (31)'s θ_ref (reference_pose: nominal, initial, paths of 0.5-2 s) with W_a
+# 1, 0.3 or 0.1 gives the paper's four transition outcomes together (studies/reference_pose.yaml,
+# docs/results.md "The eighth outcome"), so this keeps the paper's weights and θ_ref = nominal
 name: paper_torso_forward_k2
 robot: ../../mjcf/humanoid_paper.xml
 duration: 4.0
