@@ -5,7 +5,9 @@
 # another on one core, from its seed corpus tests/fuzz/corpus/TARGET/. new corpus entries go to
 # build-fuzz/fuzz_out/TARGET/corpus, crash, leak and timeout inputs to build-fuzz/fuzz_out/TARGET/
 # and the log to build-fuzz/fuzz_out/TARGET/fuzz.log; the committed corpus is not touched.
-# exits 1 if any target found something. CI does not run this (tools/test.sh runs the
+# exits 1 if any target found something. an input that runs longer than HBAL_FUZZ_TIMEOUT
+# seconds (default 10) is a finding: raise it on a busy machine, where mjcf_step's derivations
+# (threads of their own) can pass 10 s under ASan though they take 0.6 s alone. CI does not run this (tools/test.sh runs the
 # corpora and tests/fuzz/regressions/ through the gcc build: fuzz_regressions_test).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -78,7 +80,7 @@ for t in "${targets[@]}"; do
   status=0
   # -jobs=1: one worker in a child process, output in fuzz-0.log of the working folder
   (cd "$out" && nice -n 10 "$repo/$build/fuzz/${t}_fuzz" -max_total_time="$seconds" \
-     -max_len="$(max_len "$t")" -dict="$(dict "$t")" -timeout=10 -rss_limit_mb=2048 \
+     -max_len="$(max_len "$t")" -dict="$(dict "$t")" -timeout="${HBAL_FUZZ_TIMEOUT:-10}" -rss_limit_mb=2048 \
      -jobs=1 -workers=1 -print_final_stats=1 -artifact_prefix="$out/" \
      "$out/corpus" "$repo/tests/fuzz/corpus/$t" > "$out/fuzz.log" 2>&1) || status=$?
   cat "$out"/fuzz-*.log >> "$out/fuzz.log" 2> /dev/null && rm -f "$out"/fuzz-*.log

@@ -105,7 +105,8 @@ inline void CheckLoaded(const Scenario& s) {
             !s.name.empty() && s.render.width >= 16 && s.render.width <= 4096 &&
             s.render.height >= 16 && s.render.height <= 4096 &&
             s.fall_height_fraction > 0 && s.fall_height_fraction < 1 && s.solver_check >= 0;
-  for (const ControllerSpec& c : s.controllers) ok = ok && c.order >= 1 && !c.contacts.empty();
+  // (contacts may be left out: the model's feet are found, issue 33)
+  for (const ControllerSpec& c : s.controllers) ok = ok && c.order >= 1;
   for (const PushSpec& p : s.pushes) {
     ok = ok && p.start >= 0 && p.end > p.start && std::isfinite(p.end) && p.force.allFinite();
   }
