@@ -40,8 +40,9 @@ struct PhaseFidelity {
   long steps = 0;                 // compared steps (controlled ones)
   Eigen::VectorXd normalised_rms;  // k; empty when undefined
   double overall = -1;            // rms of |q_full − q_reduced| over max |q_reduced|; −1: none
-  // why overall is undefined: no controlled step, or the reduced model never moved (a push
-  // from rest: no disturbance enters eq. 3)
+  double rms = -1;                // rms of |q_full − q_reduced| itself; −1: no compared step
+  // why overall is undefined: no controlled step, or the reduced model never moved (it starts
+  // at rest at its pose and nothing disturbed it: a stand)
   std::string undefined_reason;
 };
 
@@ -71,6 +72,7 @@ struct RunResult {
   // the first controller's phase (fidelity_phases[0]), as summary.json's fidelity
   Eigen::VectorXd fidelity;
   double fidelity_overall = -1;  // rms of |q_full − q_reduced| over max |q_reduced|; −1: none
+  double fidelity_rms = -1;      // rms of |q_full − q_reduced|; −1: no controlled step
   std::vector<PhaseFidelity> fidelity_phases;  // one per phase run, in order
   EndWindow end_window;
   double q_exceed_time = -1;     // s: when |q| first exceeded expect.q_within's limit; −1: never

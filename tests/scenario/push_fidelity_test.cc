@@ -48,5 +48,21 @@ TEST(PushFidelityTest, TheReducedModelMovesWithThePushAsTheRobotDoes) {
   EXPECT_LT(r.fidelity_overall, 0.5);
 }
 
+TEST(PushFidelityTest, AStandHasItsRmsThoughNoNormalisedNumber) {
+  // robot A standing 1 s at k = 2: the reduced model starts at rest at its pose and stays, so
+  // nothing normalises the difference; its rms is the robot's own |q| (the README's stand stays
+  // within 5.1e-4, so 1e-3 bounds it)
+  const testing::ScopedTempDir folder("stand_fidelity");
+  const RunResult r = RunScenario(LoadScenario(folder.Write(
+      "stand.yaml", "name: stand\nrobot: " + testing::HumanoidPath() +
+                        "\nduration: 1\ninitial_pose: upright\ncontrollers:\n"
+                        "  - {nominal_pose: upright, contacts: [left_foot, right_foot], "
+                        "order: 2}\n")));
+  EXPECT_LT(r.fidelity_overall, 0);
+  EXPECT_GE(r.fidelity_rms, 0);
+  EXPECT_LT(r.fidelity_rms, 1e-3);
+  EXPECT_FALSE(r.fidelity_phases[0].undefined_reason.empty());
+}
+
 }  // namespace
 }  // namespace hbal

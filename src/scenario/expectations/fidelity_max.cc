@@ -28,14 +28,15 @@ class FidelityMeter {
     phase_.end = time;
     ++phase_.steps;
   }
-  // undefined when no step was compared, or the reduced model never moved (a push it does not
-  // see, from rest)
+  // the normalised numbers undefined when no step was compared, or the reduced model never
+  // moved (from rest at its pose, undisturbed: a stand); rms whenever a step was
   PhaseFidelity Result() const {
     PhaseFidelity phase = phase_;
+    if (phase.steps > 0) phase.rms = std::sqrt(difference_sum_ / phase.steps);
     if (phase.steps == 0) {
       phase.undefined_reason = "no controlled step";
     } else if (reduced_norm_max_ <= 1e-9) {
-      phase.undefined_reason = "the reduced model did not move (no disturbance enters eq. 3)";
+      phase.undefined_reason = "the reduced model did not move (at rest at its pose, undisturbed)";
     } else {
       phase.normalised_rms = (sum_ / phase.steps).cwiseSqrt() / reduced_norm_max_;
       phase.overall = std::sqrt(difference_sum_ / phase.steps) / reduced_norm_max_;
@@ -65,6 +66,7 @@ class FidelityRecorder : public Recorder {
   void End(const RunEnd&, RunResult* result) override {
     phases_.push_back(meter_->Result());
     result->fidelity_phases = phases_;
+    result->fidelity_rms = phases_[0].rms;
     if (phases_[0].overall < 0) return;
     result->fidelity = phases_[0].normalised_rms;
     result->fidelity_overall = phases_[0].overall;
@@ -95,11 +97,19 @@ class FidelityMax : public Expectation {
       json["fidelity"] = {
           {"normalised_rms", std::vector<double>(result.fidelity.begin(), result.fidelity.end())},
           {"overall", result.fidelity_overall},
+          {"rms", result.fidelity_rms},
           {"definition",
            "the first controller's phase: rms over its controlled steps of q_full - q_reduced, "
-           "over max_t |q_reduced(t)|; every phase in fidelity_phases"}};
+           "over max_t |q_reduced(t)|; rms: the same not normalised; every phase in "
+           "fidelity_phases"}};
+    } else if (result.fidelity_rms >= 0) {
+      // the reduced model never moved: the robot's own |q| is the whole difference
+      json["fidelity"] = {{"normalised_rms", nullptr},
+                          {"overall", nullptr},
+                          {"rms", result.fidelity_rms},
+                          {"undefined_reason", result.fidelity_phases[0].undefined_reason}};
     } else {
-      json["fidelity"] = nullptr;  // the first phase's reason is in fidelity_phases
+      json["fidelity"] = nullptr;  // no controlled step (fidelity_phases says so)
     }
     json["fidelity_phases"] = nlohmann::json::array();
     for (const PhaseFidelity& phase : result.fidelity_phases) {
@@ -109,6 +119,7 @@ class FidelityMax : public Expectation {
                               {"steps", phase.steps},
                               {"normalised_rms", nullptr},
                               {"overall", nullptr}};
+      if (phase.rms >= 0) entry["rms"] = phase.rms;
       if (phase.overall >= 0) {
         entry["normalised_rms"] =
             std::vector<double>(phase.normalised_rms.begin(), phase.normalised_rms.end());
