@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
+#include "paper_shoulder_push.h"
 #include "scenario/scenario.h"
 #include "scenario/simulation.h"
 #include "temp_dir.h"
@@ -16,13 +17,7 @@ namespace hbal {
 namespace {
 
 TEST(PushFidelityTest, TheReducedModelMovesWithThePushAsTheRobotDoes) {
-  const testing::ScopedTempDir folder("push_fidelity");
-  const Scenario s = LoadScenario(folder.Write(
-      "shoulder.yaml", "name: shoulder\nrobot: " + testing::RepoPath("mjcf/humanoid_paper.xml") +
-                           "\nduration: 3\ninitial_pose: upright\ncontrollers:\n"
-                           "  - {nominal_pose: upright, contacts: [left_foot, right_foot], "
-                           "order: 5}\npushes:\n  - {body: chest, force: [200, 0, 0], "
-                           "start: 0.1, end: 0.2, point: [0, -0.17, 0.325]}\n"));
+  const Scenario s = testing::PaperShoulderPush(5);
   const RunResult r = RunScenario(s);
   ASSERT_FALSE(r.fell);
   const Trajectory& t = r.trajectory;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "model/util/error.h"
+#include "paper_shoulder_push.h"
 #include "scenario/scenario.h"
 #include "scenario/simulation.h"
 #include "temp_dir.h"
@@ -78,13 +79,7 @@ TEST(ReferencePoseTest, ABadReferenceIsOneErrorAtItsLine) {
 // the paper's shoulder push at k = 2 on its robot: its torques pass the runaway bound 12 ms
 // before mujoco gives up (measured 2.338 and 2.350 s), and the fall says so
 TEST(ReferencePoseTest, TorquesThatRunAwayMakeTheFallADivergence) {
-  const testing::ScopedTempDir folder("runaway");
-  const Scenario s = LoadScenario(folder.Write(
-      "shoulder.yaml", "name: shoulder\nrobot: " + testing::RepoPath("mjcf/humanoid_paper.xml") +
-                           "\nduration: 3\ninitial_pose: upright\ncontrollers:\n"
-                           "  - {nominal_pose: upright, contacts: [left_foot, right_foot], "
-                           "order: 2}\npushes:\n  - {body: chest, force: [200, 0, 0], "
-                           "start: 0.1, end: 0.2, point: [0, -0.17, 0.325]}\n"));
+  const Scenario s = testing::PaperShoulderPush(2);
   const RunResult r = RunScenario(s);
   ASSERT_TRUE(r.fell);
   // 10 m |g| h of a 60 kg robot with its com near 0.9 m: 5.3 kN·m
@@ -94,13 +89,7 @@ TEST(ReferencePoseTest, TorquesThatRunAwayMakeTheFallADivergence) {
   EXPECT_LE(r.torque_runaway_time, r.fall_time);
   EXPECT_EQ(r.fall_reason.rfind("the simulation diverged: torques past ", 0), 0u) << r.fall_reason;
   // the paper's k = 5 recovers: its torques never run away (measured peak 118 N·m)
-  const RunResult k5 = RunScenario(LoadScenario(folder.Write(
-      "shoulder5.yaml", "name: shoulder5\nrobot: " +
-                            testing::RepoPath("mjcf/humanoid_paper.xml") +
-                            "\nduration: 3\ninitial_pose: upright\ncontrollers:\n"
-                            "  - {nominal_pose: upright, contacts: [left_foot, right_foot], "
-                            "order: 5}\npushes:\n  - {body: chest, force: [200, 0, 0], "
-                            "start: 0.1, end: 0.2, point: [0, -0.17, 0.325]}\n")));
+  const RunResult k5 = RunScenario(testing::PaperShoulderPush(5));
   EXPECT_FALSE(k5.fell);
   EXPECT_LT(k5.torque_runaway_time, 0);
 }
