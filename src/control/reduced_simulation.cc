@@ -25,12 +25,10 @@ const Eigen::VectorXd& ReducedSimulation::Step() {
 }
 
 const Eigen::VectorXd& ReducedSimulation::Step(const Eigen::VectorXd& w) {
-  u_ = -K_ * observer_.Correct(x_.head(k_));
-  observer_.Predict(u_);
-  const DiscreteModel& model = observer_.model();
-  u_total_ = u_ + w;
-  x_ = model.Ad * x_ + model.Bd * u_total_;
-  return x_;
+  const Eigen::VectorXd& x = Step();
+  // the zero-order hold is linear in the input: w's part added to the same step's
+  x_.noalias() += observer_.model().Bd * w;
+  return x;
 }
 
 }  // namespace hbal

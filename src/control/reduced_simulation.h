@@ -33,7 +33,7 @@ class ReducedSimulation {
   int k_;
   Eigen::MatrixXd K_;
   Observer observer_;
-  Eigen::VectorXd x_, u_, u_total_;
+  Eigen::VectorXd x_, u_;
 };
 
 }  // namespace hbal

@@ -19,9 +19,6 @@ class ReferencePath {
                 double duration);
 
   bool moving() const { return duration_ > 0; }
-  double duration() const { return duration_; }
-  const Eigen::VectorXd& from() const { return from_; }
-  const Eigen::VectorXd& to() const { return to_; }
   // θ_ref (nq), θ̇_ref and θ̈_ref (nv) at t s after the controller started; the end pose at rest
   // from t = duration on
   void At(const mjModel* m, double t, Eigen::VectorXd* qpos, Eigen::VectorXd* qvel,
