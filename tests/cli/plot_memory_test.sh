@@ -7,12 +7,7 @@ hbal=$1
 repo=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check DESCRIPTION CONDITION...
-  local what=$1
-  shift
-  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; fail=1; fi
-}
+source "$(dirname "$0")/check.sh"
 
 # the shoulder push for 300 s: the fall at about 1.1 s, then 299 s of the passive robot (the
 # plots read the whole of it, and the controlled part again for joints.png); no pictures

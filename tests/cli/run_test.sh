@@ -6,12 +6,7 @@ hbal=$1
 repo=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check DESCRIPTION CONDITION...
-  local what=$1
-  shift
-  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; fail=1; fi
-}
+source "$(dirname "$0")/check.sh"
 
 # a short push with pictures: 0.4 s, snapshots every 0.1 s, 30 fps video
 cat > "$tmp/short.yaml" <<YAML

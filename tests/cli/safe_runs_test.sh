@@ -10,12 +10,7 @@ repo=$2
 scenario=$repo/scenarios/push_shoulder_k5.yaml
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/hbal_safe_runs.XXXXXX")
 trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check DESCRIPTION CONDITION...
-  local what=$1
-  shift
-  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; fail=1; fi
-}
+source "$(dirname "$0")/check.sh"
 # the exit status a run into FOLDER should have: 0 iff its summary says passed
 expected() {
   python3 -c 'import json, sys; sys.exit(0 if json.load(open(sys.argv[1]))["passed"] else 1)' \

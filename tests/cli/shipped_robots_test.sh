@@ -9,12 +9,7 @@ hbal=$1
 repo=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check DESCRIPTION CONDITION...
-  local what=$1
-  shift
-  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; fail=1; fi
-}
+source "$(dirname "$0")/check.sh"
 robots=$repo/tests/robots
 
 # feet found from the tree, and how; the actuators counted by kind

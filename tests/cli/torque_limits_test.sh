@@ -9,12 +9,7 @@ hbal=$1
 repo=$2
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-fail=0
-check() {  # check DESCRIPTION CONDITION...
-  local what=$1
-  shift
-  if "$@"; then echo "ok   $what"; else echo "FAIL $what"; fail=1; fi
-}
+source "$(dirname "$0")/check.sh"
 scenario=$repo/scenarios/paper/push_shoulder_k5.yaml
 "$hbal" run "$scenario" --no-render --no-plots --out "$tmp/free" > "$tmp/free.log" 2>&1
 check "the unlimited run recovers" test $? -eq 0
