@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.22)
-project(humanoid_balance LANGUAGES C CXX)
+project(humanoid_balance VERSION 0.1.0 LANGUAGES C CXX)
+set(HBAL_VERSION ${PROJECT_VERSION})  # the installed library's (src/humanoid_balance)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -8,6 +9,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 add_compile_options(-Wall -Wextra)
+# the stages' static libraries go into the shared public library too (src/humanoid_balance);
+# without semantic interposition their calls stay as direct as in the executable's
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_compile_options(-fno-semantic-interposition)
 
 # x86-64-v3 (AVX2, FMA) when the machine that builds has it: Eigen's small products make a
 # controller tick ~20 % faster (README, Speed). elsewhere, or with -DHBAL_X86_64_V3=OFF, the

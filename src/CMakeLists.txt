@@ -39,6 +39,10 @@ hbal_stage(render PUBLIC hbal_scenario PRIVATE PkgConfig::OSMESA PNG::PNG)
 # points, sweeps, limits and studies, and the output folder a run is written into
 hbal_stage(study PUBLIC hbal_render PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
 
+# the public library (docs/library.md): src/humanoid_balance's api over the stages, one shared
+# library whose only exported symbols are the api's; its headers go to include/humanoid_balance
+add_subdirectory(humanoid_balance)
+
 # the commands as a library, for tests/cli; main.cc alone makes the executable
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cc)
 list(REMOVE_ITEM cli_sources ${CMAKE_CURRENT_SOURCE_DIR}/cli/main.cc)

@@ -102,3 +102,14 @@ else()
                        PASS_REGULAR_EXPRESSION
                        "position_servos\\.xml:[0-9]+: <position>'s attribute 'dampratio' needs")
 endif()
+
+# the public library (src/humanoid_balance, docs/library.md): installed and used from outside,
+# and the python module's tests (debian's python3 with numpy and pytest)
+add_test(NAME humanoid_balance.install
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/humanoid_balance/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${HBAL_SOURCE_DIR} ${HBAL_PYTHON_EXECUTABLE})
+add_test(NAME humanoid_balance.python
+         COMMAND ${HBAL_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                 ${CMAKE_CURRENT_SOURCE_DIR}/humanoid_balance/python)
+set_tests_properties(humanoid_balance.python PROPERTIES ENVIRONMENT
+  "PYTHONPATH=${HBAL_PYTHON_DIR};HBAL_SOURCE_DIR=${HBAL_SOURCE_DIR};HBAL=$<TARGET_FILE:hbal>")

@@ -113,6 +113,14 @@ Robot Robot::Load(const std::string& mjcf_path, const LoadOptions& options) {
   return Robot(MjModelPtr(model), mjcf_path);
 }
 
+Robot Robot::FromModel(const mjModel* m, const std::string& name) {
+  if (!m) throw Error(name + ": no model (nullptr)");
+  InstallMujocoHooks();
+  MjModelPtr copy(mj_copyModel(nullptr, m));
+  if (!copy) throw Error(name + ": mujoco could not copy the model");
+  return Robot(std::move(copy), name);
+}
+
 Robot Robot::FromXml(const std::string& xml, const std::string& name,
                      const std::string& vfs_file, const LoadOptions& options) {
   InstallMujocoHooks();

@@ -43,6 +43,9 @@ class Robot {
                        const std::string& vfs_file = "robot.xml",
                        const LoadOptions& options = {});
 
+  // a copy of a model compiled elsewhere (a user's own loop); `name` stands for the file
+  static Robot FromModel(const mjModel* m, const std::string& name);
+
   const mjModel* model() const { return model_.get(); }
   mjModel* mutable_model() { return model_.get(); }
   // scratch data owned by this robot, for the functions that take a Robot& (a const Robot

@@ -82,6 +82,7 @@ ReducedModel DeriveReducedModel(Robot& robot, const Eigen::VectorXd& qpos0,
   // eqs. (11)-(12), (24)-(27)
   ModeBasis basis = SelectModes(dyn0.Phi, options.order, options.selection, options.rank_tolerance);
   model.rank = basis.rank;
+  model.Phi = dyn0.Phi;
   model.constraints = static_cast<int>(dyn0.Jc.rows());
   model.independent_constraints = model.constraints - static_cast<int>(dyn0.dependent_rows.size());
   model.singular_values = basis.singular_values;

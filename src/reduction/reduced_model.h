@@ -39,6 +39,7 @@ struct ReducedModel {
   // ankle roll: Φ is made from those, model/constrained_dynamics.h)
   int constraints = 0, independent_constraints = 0;
   int rank = 0;                     // l
+  Eigen::MatrixXd Phi;              // Φ₀ (eq. 7), n x n
   Eigen::VectorXd singular_values;  // all n σ of Φ₀, descending
   int k = 0;
   Eigen::VectorXd Sigma;  // Σ̂ = M̂⁻¹ (eq. 20), k

@@ -52,8 +52,8 @@ double Percentile(std::vector<double> values, double q) {
   return *at;
 }
 
-void WriteSummary(const Scenario& scenario, const RunResult& result,
-                  const std::vector<ExpectationResult>& expectations, const std::string& path) {
+std::string SummaryJson(const Scenario& scenario, const RunResult& result,
+                        const std::vector<ExpectationResult>& expectations) {
   nlohmann::json json;
   json["name"] = scenario.name;
   json["scenario"] = scenario.path;
@@ -90,7 +90,12 @@ void WriteSummary(const Scenario& scenario, const RunResult& result,
   for (const auto& expectation : scenario.expect.all()) {
     expectation->Summarise(scenario, result, &json);
   }
-  WriteFileAtomically(path, json.dump(2) + "\n");
+  return json.dump(2) + "\n";
+}
+
+void WriteSummary(const Scenario& scenario, const RunResult& result,
+                  const std::vector<ExpectationResult>& expectations, const std::string& path) {
+  WriteFileAtomically(path, SummaryJson(scenario, result, expectations));
 }
 
 TrajectoryCsvWriter::TrajectoryCsvWriter(const std::string& path) : file_(path) {}

@@ -32,7 +32,10 @@ bool Recovered(const Expectations& expect, const RunResult& result);
 double Percentile(std::vector<double> values, double q);
 inline double Median(std::vector<double> values) { return Percentile(std::move(values), 0.5); }
 
-// summary.json: name, passed, fell, duration, expectations, timing and more; atomic
+// summary.json's text: name, passed, fell, duration, expectations, timing and more
+std::string SummaryJson(const Scenario& scenario, const RunResult& result,
+                        const std::vector<ExpectationResult>& expectations);
+// the same written to path, atomically
 void WriteSummary(const Scenario& scenario, const RunResult& result,
                   const std::vector<ExpectationResult>& expectations, const std::string& path);
 // trajectory.csv with a header row; atomic

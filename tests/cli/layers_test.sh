@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # the stages' layering (docs/code_map.md): a file of src/STAGE includes only its own stage and
-# the stages before it (model → reduction → qp → control → scenario → render → study → cli); no
-# command includes another command's header; every file of src/cli stays short (issue 40).
+# the stages before it (model → reduction → qp → control → scenario → render → study → the
+# public library humanoid_balance → cli); no command includes another command's header; every
+# file of src/cli stays short (issue 40).
 set -u
 repo=$2
-order=(model reduction qp control scenario render study cli)
+order=(model reduction qp control scenario render study humanoid_balance cli)
 fail=0
 rank() { local i; for i in "${!order[@]}"; do [ "${order[$i]}" = "$1" ] && echo "$i" && return; done; echo -1; }
 cd "$repo/src" || exit 1
