@@ -34,7 +34,18 @@ hbal_stage(scenario PUBLIC hbal_control PRIVATE yaml-cpp nlohmann_json::nlohmann
 # osmesa alone: mujoco's gl loader finds the library already in the process; no libGL
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(PNG REQUIRED)
-hbal_stage(render PUBLIC hbal_scenario PRIVATE PkgConfig::OSMESA PNG::PNG)
+hbal_stage(render PUBLIC hbal_scenario PRIVATE PkgConfig::OSMESA PNG::PNG
+           nlohmann_json::nlohmann_json)
+# the report pages' style and scripts (render/report/), compiled into render/report_assets
+set(report_assets ${CMAKE_CURRENT_SOURCE_DIR}/render/report)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${report_assets}/report.css
+             ${report_assets}/report.js ${report_assets}/table.js)
+file(READ ${report_assets}/report.css HBAL_REPORT_CSS)
+file(READ ${report_assets}/report.js HBAL_REPORT_JS)
+file(READ ${report_assets}/table.js HBAL_TABLE_JS)
+configure_file(${report_assets}/report_assets.cc.in ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cc
+               @ONLY)
+target_sources(hbal_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cc)
 
 # points, sweeps, limits and studies, and the output folder a run is written into
 hbal_stage(study PUBLIC hbal_render PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

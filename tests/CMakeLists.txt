@@ -113,3 +113,10 @@ add_test(NAME humanoid_balance.python
                  ${CMAKE_CURRENT_SOURCE_DIR}/humanoid_balance/python)
 set_tests_properties(humanoid_balance.python PROPERTIES ENVIRONMENT
   "PYTHONPATH=${HBAL_PYTHON_DIR};HBAL_SOURCE_DIR=${HBAL_SOURCE_DIR};HBAL=$<TARGET_FILE:hbal>")
+
+# the report pages in a real browser (debian's headless chromium and chromedriver): exit 77,
+# one line `skipped: ...`, where chromium cannot start; the screenshots in BUILD/test_output
+add_test(NAME cli.report_browser
+         COMMAND ${HBAL_PYTHON_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/report_browser_test.py
+                 $<TARGET_FILE:hbal> ${HBAL_SOURCE_DIR} ${CMAKE_BINARY_DIR}/test_output)
+set_tests_properties(cli.report_browser PROPERTIES SKIP_RETURN_CODE 77)

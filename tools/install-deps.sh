@@ -7,7 +7,7 @@ packages=(
   libmujoco-dev libeigen3-dev coinor-libipopt-dev libosmesa6-dev libyaml-cpp-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev libpng-dev ffmpeg
   python3-matplotlib time slurm-wlm munge libmujoco-samples libxsmm-dev libblas-dev
-  pybind11-dev python3-dev python3-numpy python3-pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest chromium chromium-driver
 )
 
 missing=()

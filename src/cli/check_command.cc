@@ -6,7 +6,7 @@
 
 #include "cli/options.h"
 #include "cli/printing.h"
-#include "study/run_folder.h"
+#include "study/check_runs.h"
 
 namespace hbal {
 
@@ -24,18 +24,12 @@ void AddCheckCommand(CLI::App& app, int* exit_code) {
       ->allow_extra_args(false);
   check->callback([files, render, out_root, overrides, exit_code, root] {
     RequireNonEmpty("check", *root, *out_root);
-    std::vector<RunOutcome> outcomes;
-    for (const std::string& file : *files) {
-      RunRequest request;
-      request.scenario = file;
-      request.overrides = *overrides;
-      request.render = *render;
-      request.plots = false;
-      request.progress = false;
-      request.out_root = *out_root;
-      outcomes.push_back(RunScenarioFile(request));
-    }
-    *exit_code = PrintCheckTable(outcomes) ? 0 : 1;
+    CheckRequest request;
+    request.scenarios = *files;
+    request.overrides = *overrides;
+    request.render = *render;
+    request.out_root = *out_root;
+    *exit_code = PrintCheckTable(RunCheck(request)) ? 0 : 1;
   });
 }
 

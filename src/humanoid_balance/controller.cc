@@ -116,9 +116,9 @@ const ControllerStep& Controller::Step(const mjModel* m, mjData* d) {
 Eigen::VectorXd Controller::Torques(const Eigen::VectorXd& qpos, const Eigen::VectorXd& qvel) {
   const mjModel* m = impl_->robot.model();
   if (qpos.size() != m->nq || qvel.size() != m->nv) {
-    throw Error("Controller::Torques: qpos has " + std::to_string(qpos.size()) + " entries and qvel " +
-                std::to_string(qvel.size()) + "; the model has nq " + std::to_string(m->nq) +
-                " and nv " + std::to_string(m->nv));
+    throw Error("Controller::Torques: qpos has " + std::to_string(qpos.size()) +
+                " entries and qvel " + std::to_string(qvel.size()) + "; the model has nq " +
+                std::to_string(m->nq) + " and nv " + std::to_string(m->nv));
   }
   if (!qpos.allFinite() || !qvel.allFinite()) {
     throw Error("Controller::Torques: qpos or qvel is not finite");

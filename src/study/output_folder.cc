@@ -133,7 +133,7 @@ bool IsRunFile(const std::string& relative) {
   static const char* const kNames[] = {
       "summary.json", "trajectory.csv", "q.png",     "q_fidelity.png", "forces.png",
       "com.png",      "joints.png",     "models.png", "plot.log",      "robot.xml",
-      "filmstrip.png", "video.mp4",     "snapshots/"};
+      "filmstrip.png", "video.mp4",     "snapshots/",     "report.html"};
   for (const char* name : kNames) {
     if (relative == name) return true;
   }

@@ -18,6 +18,7 @@
 #include "scenario/run_setup.h"
 #include "scenario/scenario.h"
 #include "study/output_folder.h"
+#include "study/run_report.h"
 
 namespace hbal {
 namespace {
@@ -61,7 +62,7 @@ bool DrawsModels(const RunRequest& request, const Scenario& scenario) {
 // recorder names its own (snapshots, filmstrip, video) as it writes them
 std::vector<std::string> FixedFiles(const RunRequest& request, const Scenario& scenario,
                                     const OutputFolder& folder) {
-  std::vector<std::string> files = {folder.File("summary.json")};
+  std::vector<std::string> files = {folder.File("summary.json"), folder.File("report.html")};
   if (request.trajectory) files.push_back(folder.File("trajectory.csv"));
   if (request.plots) {
     for (const char* plot : kPlotFiles) files.push_back(folder.File(plot));
@@ -138,6 +139,7 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
     callbacks.on_progress = [&](double time, double duration) { progress.Update(time, duration); };
   }
   std::unique_ptr<TrajectoryCsvWriter> trajectory;
+  ReportSeries series(scenario.duration);
   std::unique_ptr<ScenarioRecorder> recorder;
   try {
     folder.List(FixedFiles(request, scenario, folder));
@@ -149,9 +151,16 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
     callbacks.keep_trajectory = false;
     if (request.trajectory) {
       trajectory = std::make_unique<TrajectoryCsvWriter>(folder.File("trajectory.csv"));
-      callbacks.on_columns = [&](const std::vector<std::string>& c) { trajectory->Header(c); };
-      callbacks.on_row = [&](const std::vector<double>& row) { trajectory->Row(row); };
     }
+    // the report's series, decimated, whether or not trajectory.csv is kept
+    callbacks.on_columns = [&](const std::vector<std::string>& c) {
+      series.Columns(c);
+      if (trajectory) trajectory->Header(c);
+    };
+    callbacks.on_row = [&](const std::vector<double>& row) {
+      series.Row(row);
+      if (trajectory) trajectory->Row(row);
+    };
     if (render_robot) {
       try {
         recorder = std::make_unique<ScenarioRecorder>(
@@ -201,6 +210,11 @@ RunOutcome RunScenarioFile(const RunRequest& request) {
       throw Error(outcome.out + ": plots failed: " + failed + " (see plot.log)");
     }
   }
+  std::vector<std::string> plots;
+  if (request.plots) plots.assign(std::begin(kPlotFiles), std::end(kPlotFiles));
+  if (models) plots.push_back("models.png");
+  WriteRunReport(scenario, outcome, series, plots, request.trajectory,
+                 folder.File("report.html"));
   folder.Finish();
   return outcome;
 }

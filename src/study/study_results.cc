@@ -9,6 +9,7 @@
 #include "render/subprocess.h"
 #include "render/tools_dir.h"
 #include "study/study_points.h"
+#include "study/study_report.h"
 
 namespace hbal {
 namespace {
@@ -123,6 +124,7 @@ StudyCollection CollectStudy(const Study& study, const std::vector<StudyPoint>& 
   WriteFileAtomically(out + "/results.csv", csv);
   WriteFileAtomically(out + "/results.json", results.dump(1) + "\n");
   if (figure && study.figure.type != "none" && collection.done > 0) DrawFigure(out);
+  WriteStudyReport(study, columns, rows, out);
   return collection;
 }
 

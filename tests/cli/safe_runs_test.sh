@@ -82,8 +82,8 @@ check "stale: a --no-plots rerun removes the old plots" test ! -e "$stale/q.png"
 check "stale: the manifest lists what the rerun wrote" python3 -c "
 import json, sys
 files = json.load(open('$stale/manifest.json'))['files']
-want = {'summary.json', 'trajectory.csv', 'video.mp4', 'filmstrip.png', 'snapshots/',
-        'snapshots/t_00.00.png', 'snapshots/t_00.10.png', 'snapshots/t_00.20.png'}
+want = {'summary.json', 'report.html', 'trajectory.csv', 'video.mp4', 'filmstrip.png',
+        'snapshots/', 'snapshots/t_00.00.png', 'snapshots/t_00.10.png', 'snapshots/t_00.20.png'}
 sys.exit(set(files) != want)"
 "$hbal" run "$scenario" --set duration=0.3 --no-render --no-plots --out "$stale" \
   > "$tmp/stale3.log" 2>&1

@@ -139,5 +139,6 @@ PYBIND11_MODULE(humanoid_balance, module) {
         return py::module_::import("json").attr("loads")(summary);
       },
       py::arg("scenario"), py::arg("overrides") = std::vector<std::string>{},
-      "runs a scenario file (overrides as 'key.path=value') and returns its summary.json as a dict");
+      "runs a scenario file (overrides as 'key.path=value') and returns its summary.json as a "
+      "dict");
 }
