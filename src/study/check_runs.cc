@@ -2,9 +2,9 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "model/util/error.h"
+#include "model/util/input_file.h"
 #include "model/util/output_file.h"
 #include "render/report_page.h"
 
@@ -15,12 +15,16 @@ namespace {
 void RequireOurs(const std::string& path) {
   std::error_code error;
   if (!std::filesystem::exists(std::filesystem::symlink_status(path, error))) return;
-  std::ifstream file(path, std::ios::binary);
-  std::string head(1024, '\0');
-  file.read(head.data(), static_cast<std::streamsize>(head.size()));
-  head.resize(static_cast<size_t>(file.gcount()));
-  if (head.find(kReportGenerator) == std::string::npos) {
-    throw Error(path + ": exists and hbal did not write it: give another --out-root");
+  const std::string refuse = ": exists and hbal did not write it: give another --out-root";
+  std::string text;
+  try {
+    text = ReadInputFile(path);  // a regular file only, never a wait on a fifo
+  } catch (const Error& e) {
+    throw Error(path + refuse + " (" + e.what() + ")");
+  }
+  if (std::filesystem::is_symlink(path, error) ||
+      text.substr(0, 1024).find(kReportGenerator) == std::string::npos) {
+    throw Error(path + refuse);
   }
 }
 

@@ -1,11 +1,11 @@
 #include "study/run_report.h"
 
-#include <filesystem>
 #include <cmath>
-#include <fstream>
+#include <filesystem>
 #include <regex>
-#include <sstream>
 
+#include "model/util/error.h"
+#include "model/util/input_file.h"
 #include "model/util/output_file.h"
 #include "render/report_page.h"
 #include "study/outcome_lines.h"
@@ -16,11 +16,11 @@ namespace {
 // the scenario file's text, or a line saying why it cannot be shown (a generated robot's run
 // still has its scenario file: the page never fails for it)
 std::string ScenarioText(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) return "(" + path + " could not be read)";
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
+  try {
+    return ReadInputFile(path);
+  } catch (const Error& e) {
+    return std::string("(") + e.what() + ")";
+  }
 }
 
 // a path of the run's folder relative to it

@@ -235,4 +235,22 @@ if unshare -m sh -c "mount -t tmpfs -o size=64k tmpfs '$disk'" 2>/dev/null; then
 else
   echo "skip full disk: no tmpfs mount in a mount namespace of our own here (needs root)"
 fi
+# hbal check's index.html: its own replaced, one it did not write (a file, a fifo) refused
+# before any run, left as it was
+root=$tmp/check_root
+"$hbal" check "$scenario" --set duration=0.2 --out-root "$root" > /dev/null 2>&1
+check "check: index.html links the run's report" grep -q 'href="push_shoulder_k5/report.html"' \
+  "$root/index.html"
+"$hbal" check "$scenario" --set duration=0.2 --out-root "$root" > /dev/null 2>&1
+check "check: a rerun replaces its own index.html" grep -q 'content="hbal"' "$root/index.html"
+echo "<html>mine</html>" > "$root/index.html"
+"$hbal" check "$scenario" --set duration=0.2 --out-root "$root" > /dev/null 2> "$tmp/index.err"
+check "check: an index.html hbal did not write is one line, kept ($(cat "$tmp/index.err"))" \
+  test "$(cat "$root/index.html")" = "<html>mine</html>" -a "$(wc -l < "$tmp/index.err")" -eq 1
+rm "$root/index.html" && mkfifo "$root/index.html"
+timeout 60 "$hbal" check "$scenario" --set duration=0.2 --out-root "$root" > /dev/null \
+  2> "$tmp/index.err"
+status=$?
+check "check: a fifo as index.html is one line, no wait (exit $status: $(cat "$tmp/index.err"))" \
+  test $status -eq 1 -a -p "$root/index.html" -a "$(wc -l < "$tmp/index.err")" -eq 1
 exit $fail
