@@ -3,6 +3,10 @@ include(GoogleTest)
 # every tests/STAGE/[FOLDER/]NAME_test.cc is a gtest executable linked with hbal_STAGE, its cases
 # registered in ctest one by one
 file(GLOB_RECURSE test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# mujoco 3's engine plugin exists only in a mujoco 3 build
+if(NOT HBAL_MUJOCO3)
+  list(FILTER test_sources EXCLUDE REGEX "balance_plugin_test\\.cc$")
+endif()
 foreach(source ${test_sources})
   get_filename_component(name ${source} NAME_WE)
   file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
@@ -14,6 +18,11 @@ foreach(source ${test_sources})
                              HBAL_TEST_TMP_DIR="${CMAKE_BINARY_DIR}/test_tmp")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endforeach()
+if(HBAL_MUJOCO3)
+  target_compile_definitions(balance_plugin_test PRIVATE
+                             HBAL_PLUGIN_PATH="$<TARGET_FILE:humanoid_balance_plugin>")
+  add_dependencies(balance_plugin_test humanoid_balance_plugin)
+endif()
 # counts the heap allocations of its process (malloc, calloc, realloc replaced)
 target_sources(balance_controller_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/allocation_count.cc)
 

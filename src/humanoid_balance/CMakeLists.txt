@@ -7,7 +7,9 @@ target_include_directories(humanoid_balance PUBLIC
                            $<INSTALL_INTERFACE:include>)
 target_link_libraries(humanoid_balance PUBLIC mujoco::mujoco Eigen3::Eigen PRIVATE hbal_scenario)
 target_link_options(humanoid_balance PRIVATE -Wl,--exclude-libs,ALL)
-set_target_properties(humanoid_balance PROPERTIES VERSION ${HBAL_VERSION} SOVERSION 0)
+# in BUILD/lib as installed in PREFIX/lib: the binaries' rpath $ORIGIN/../lib finds it in both
+set_target_properties(humanoid_balance PROPERTIES VERSION ${HBAL_VERSION} SOVERSION 0
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 # eigen's heap alignment is part of the api's abi (its matrices cross it): a library built for
 # avx2 allocates 32-byte aligned, and so must the code that frees its matrices
 if(HBAL_X86_64_V3)
@@ -59,3 +61,15 @@ set(HBAL_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "the python module
 set(HBAL_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the python the module is for")
 install(TARGETS humanoid_balance_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
 add_library(hbal_humanoid_balance ALIAS humanoid_balance)  # for tests/humanoid_balance
+
+# under mujoco 3: the engine plugin humanoid_balance.balance (plugin/balance_plugin.cc), a library
+# mujoco loads (mj_loadPluginLibrary, or the plugin folder of mujoco's own tools)
+if(HBAL_MUJOCO3)
+  add_library(humanoid_balance_plugin MODULE plugin/balance_plugin.cc)
+  target_link_libraries(humanoid_balance_plugin PRIVATE humanoid_balance)
+  set_target_properties(humanoid_balance_plugin PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugin
+    INSTALL_RPATH "$ORIGIN/..;${CMAKE_INSTALL_RPATH}")
+  install(TARGETS humanoid_balance_plugin
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/mujoco_plugin)
+endif()

@@ -101,6 +101,8 @@ void Controller::Reset(const mjData* d) {
   impl_->started = true;
 }
 
+void Controller::Restart() { impl_->started = false; }
+
 const ControllerStep& Controller::Step(const mjModel* m, mjData* d) {
   if (m->nq != impl_->robot.nq() || m->nv != impl_->robot.nv() || m->nu != impl_->robot.nu()) {
     throw Error("Controller::Step: not the model the controller was made for");

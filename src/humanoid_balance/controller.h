@@ -55,6 +55,8 @@ class Controller {
 
   // starts the observer at d's state; the first Step does it when nothing has
   void Reset(const mjData* d);
+  // the next Step starts the observer at its state (mj_resetData's)
+  void Restart();
   // one control period at d's qpos and qvel: writes the torques into d->ctrl
   const ControllerStep& Step(const mjModel* m, mjData* d);
   // the torques for a measured state (nq, nv), one control period on

@@ -59,6 +59,14 @@ out=$("$own" "$robot" chest 100 --no-control 2>&1); status=$?
 echo "     without the controller: $out"
 check "without the controller it falls" test $status -eq 1 -a "${out%% *}" = fell
 
+# a mujoco 3 build's engine plugin, installed where its rpath finds the library
+if [ -e "$build/plugin/libhumanoid_balance_plugin.so" ]; then
+  plugin=$prefix/lib/mujoco_plugin/libhumanoid_balance_plugin.so
+  check "the mujoco 3 plugin installed, on the installed library" bash -c \
+    "ldd '$plugin' | grep -q 'libhumanoid_balance.so.0 => $prefix/lib/' &&
+     ! ldd '$plugin' | grep -q 'not found'"
+fi
+
 found=$(PYTHONPATH=$prefix/lib/python3/dist-packages "$python" -c \
   'import humanoid_balance as hb; print(hb.__file__)' 2>&1)
 check "python imports the installed module ($found)" \
