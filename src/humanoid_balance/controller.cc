@@ -58,6 +58,11 @@ void RequireSameModel(const mjModel* m, const ReducedModel& model) {
                 "; the reduced model was derived on nq " + std::to_string(model.nq) + ", nv " +
                 std::to_string(model.nv) + ", nu " + std::to_string(model.nu));
   }
+  if (internal::ModelFingerprint(m) != model.derived->fingerprint) {
+    throw Error("Controller: the model's bodies (frames, masses, inertias), geoms (frames, "
+                "sizes) or actuators (gears, gains) differ from those of the model the reduced "
+                "model was derived on");
+  }
 }
 
 }  // namespace
@@ -92,12 +97,26 @@ Controller::Controller(const mjModel* m, const ReducedModel& model,
   impl_ = internal::Translated([&] { return std::make_unique<Impl>(m, model, parameters); });
 }
 
-Controller::~Controller() = default;
-Controller::Controller(Controller&&) noexcept = default;
-Controller& Controller::operator=(Controller&&) noexcept = default;
+namespace {
+Controller* installed = nullptr;  // mjcb_control's controller
+std::string callback_error;
+}  // namespace
+
+// a controller that goes away, or whose state moves to another, is no longer the callback's
+Controller::~Controller() {
+  if (installed == this) InstallControlCallback(nullptr);
+}
+Controller::Controller(Controller&& other) noexcept : impl_(std::move(other.impl_)) {
+  if (installed == &other) InstallControlCallback(nullptr);
+}
+Controller& Controller::operator=(Controller&& other) noexcept {
+  if (installed == &other || installed == this) InstallControlCallback(nullptr);
+  impl_ = std::move(other.impl_);
+  return *this;
+}
 
 void Controller::Reset(const mjData* d) {
-  impl_->controller.Reset(d);
+  internal::Translated([&] { impl_->controller.Reset(d); });
   impl_->started = true;
 }
 
@@ -109,7 +128,7 @@ const ControllerStep& Controller::Step(const mjModel* m, mjData* d) {
   }
   if (!impl_->started) Reset(d);
   // the kinematics on the controller's own copy of the model: d's stages are not relied on
-  impl_->controller.Step(d, /*forwarded=*/false, &impl_->control);
+  internal::Translated([&] { impl_->controller.Step(d, /*forwarded=*/false, &impl_->control); });
   hbal::SetMotorForces(impl_->robot.model(), impl_->control.tau, d);
   impl_->Publish();
   return impl_->step;
@@ -129,7 +148,7 @@ Eigen::VectorXd Controller::Torques(const Eigen::VectorXd& qpos, const Eigen::Ve
   Eigen::Map<Eigen::VectorXd>(d->qpos, m->nq) = qpos;
   Eigen::Map<Eigen::VectorXd>(d->qvel, m->nv) = qvel;
   if (!impl_->started) Reset(d);
-  impl_->controller.Step(d, /*forwarded=*/false, &impl_->control);
+  internal::Translated([&] { impl_->controller.Step(d, /*forwarded=*/false, &impl_->control); });
   impl_->Publish();
   return impl_->step.tau;
 }
@@ -139,8 +158,6 @@ const ControllerStep& Controller::last_step() const { return impl_->step; }
 int Controller::failed_solves() const { return impl_->controller.failed_solves(); }
 
 namespace {
-Controller* installed = nullptr;
-std::string callback_error;
 
 // no exception may cross mujoco's c frames: a failed step zeroes the controls and removes the
 // callback, its message kept for ControlCallbackError
@@ -150,6 +167,10 @@ void ControlCallback(const mjModel* m, mjData* d) {
     installed->Step(m, d);
   } catch (const std::exception& e) {
     callback_error = e.what();
+    mju_zero(d->ctrl, m->nu);
+    InstallControlCallback(nullptr);
+  } catch (...) {
+    callback_error = "a step failed with an exception that is not a std::exception";
     mju_zero(d->ctrl, m->nu);
     InstallControlCallback(nullptr);
   }

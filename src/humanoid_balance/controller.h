@@ -35,7 +35,9 @@ struct ControllerParameters {
 
 // what one step did
 struct ControllerStep {
-  Eigen::VectorXd tau;     // N·m, nu: the torques written to ctrl (ctrl = τ / gear)
+  // nu: the actuators' forces the optimisation chose, written as ctrl = τ / gain (N·m at a hinge
+  // motor of gear 1; the joint's torque is gear · τ)
+  Eigen::VectorXd tau;
   Eigen::VectorXd x_hat;   // the observer's (q̂, q̂̇), 2k
   Eigen::VectorXd u_star;  // the reduced model's input asked for, k
   bool solved = false;     // the torque optimisation solved (else the last good torques)
@@ -44,8 +46,8 @@ struct ControllerStep {
 
 class Controller {
  public:
-  // m: the model the loop simulates, the one the reduced model was derived from (nq, nv, nu and
-  // bodies alike); its actuators motors (MakeMotors). the controller runs at m's timestep.
+  // m: the model the loop simulates, the one the reduced model was derived from (sizes, bodies,
+  // geoms and actuators alike: docs/library.md); its actuators motors (MakeMotors). the controller runs at m's timestep.
   // throws Error for another model, an unknown controller or solver, or a parameter out of range
   Controller(const mjModel* m, const ReducedModel& model,
              const ControllerParameters& parameters = {});

@@ -35,7 +35,7 @@ ReducedModel Published(hbal::ReducedModel derived, const mjModel* m) {
   model.B = derived.B;
   model.input_map = derived.input_map;
   model.derived = std::make_shared<internal::DerivedModel>(
-      internal::DerivedModel{std::move(derived)});
+      internal::DerivedModel{std::move(derived), internal::ModelFingerprint(m)});
   return model;
 }
 

@@ -67,6 +67,7 @@ std::vector<RunOutcome> RunCheck(const CheckRequest& request) {
         std::filesystem::path(o.out + "/report.html").lexically_relative(request.out_root)
             .generic_string());
   }
+  RequireOurs(index);  // again: the runs took a while
   WriteFileAtomically(index, ReportTablePage(table));
   return outcomes;
 }

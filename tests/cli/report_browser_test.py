@@ -143,8 +143,11 @@ def check_run_page(browser, folder, summary, duration):
     expected = [[e["name"], e["value"], e["limit"], e["passed"]]
                 for e in summary["expectations"]]
     check("the expectation rows are summary.json's", rows == expected, f"{rows} vs {expected}")
-    charts = browser.run("return document.querySelectorAll('#charts svg polyline').length;")
-    check("the page drew its charts from the run's data", charts >= 3, f"{charts} series")
+    charts = browser.run("return Array.from(document.querySelectorAll('#charts .chart'))"
+                         ".map(c => c.querySelectorAll('polyline').length);")
+    check("the page drew its three charts from the run's data (q, com, forces)",
+          charts is not None and len(charts) == 3 and all(n > 0 for n in charts),
+          f"series per chart {charts}")
     # the cursor moves the video: set it as a user drags it, the video seeks there
     browser.run("const c = document.getElementById('cursor'); c.value = 0.5;"
                 "c.dispatchEvent(new Event('input'));")

@@ -241,8 +241,12 @@ root=$tmp/check_root
 "$hbal" check "$scenario" --set duration=0.2 --out-root "$root" > /dev/null 2>&1
 check "check: index.html links the run's report" grep -q 'href="push_shoulder_k5/report.html"' \
   "$root/index.html"
+echo "<!-- stale -->" >> "$root/index.html"
 "$hbal" check "$scenario" --set duration=0.2 --out-root "$root" > /dev/null 2>&1
-check "check: a rerun replaces its own index.html" grep -q 'content="hbal"' "$root/index.html"
+status=$?
+check "check: a rerun replaces its own index.html (exit $status)" \
+  bash -c "[ $status -ne 2 ] && grep -q 'content=\"hbal\"' '$root/index.html' &&
+           ! grep -q 'stale' '$root/index.html'"
 echo "<html>mine</html>" > "$root/index.html"
 "$hbal" check "$scenario" --set duration=0.2 --out-root "$root" > /dev/null 2> "$tmp/index.err"
 check "check: an index.html hbal did not write is one line, kept ($(cat "$tmp/index.err"))" \

@@ -68,11 +68,22 @@ TEST(Derive, ErrorsAreTheLibrarysWithTheLine) {
 
 TEST(Controller, RefusesAnotherModelAndBadParameters) {
   const hb::ReducedModel model = hb::Derive(kRobotA);
+  // another robot of robot A's very sizes (the paper-class one: the same tree, other segments),
+  // and robot A with one body 1 g heavier: both refused, by name of what differs
   hb::MjModelPtr other = hb::LoadModel(std::string(HBAL_SOURCE_DIR) + "/mjcf/humanoid_paper.xml");
-  if (other->nv != model.nv) {
-    EXPECT_THROW(hb::Controller(other.get(), model), hb::Error);
-  }
+  ASSERT_EQ(other->nv, model.nv);
+  ASSERT_EQ(other->nu, model.nu);
+  EXPECT_THROW(hb::Controller(other.get(), model), hb::Error);
   hb::MjModelPtr m = hb::LoadModel(kRobotA);
+  m->body_mass[2] += 1e-3;
+  try {
+    hb::Controller controller(m.get(), model);
+    FAIL() << "made a controller on a robot 1 g heavier";
+  } catch (const hb::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("masses"), std::string::npos) << e.what();
+  }
+  m->body_mass[2] -= 1e-3;
+  EXPECT_NO_THROW(hb::Controller(m.get(), model));
   hb::ControllerParameters bad;
   bad.kp = -1;
   try {
@@ -108,6 +119,37 @@ TEST(Controller, AsTheControlCallbackHoldsTheNominalPose) {
   mj_forward(m.get(), d);
   EXPECT_GT(Eigen::Map<Eigen::Vector3d>(d->qacc).norm(), 1.0);  // unheld, the pose does not hold
   mj_deleteData(d);
+}
+
+// an installed controller that goes away takes the callback with it: no step on freed memory
+TEST(Controller, DestroyedWhileInstalledRemovesTheCallback) {
+  hb::MjModelPtr m = hb::LoadModel(kRobotA);
+  const hb::ReducedModel model = hb::Derive(m.get());
+  {
+    hb::Controller controller(m.get(), model);
+    hb::InstallControlCallback(&controller);
+    EXPECT_NE(mjcb_control, nullptr);
+  }
+  EXPECT_EQ(mjcb_control, nullptr);
+  hb::Controller first(m.get(), model);
+  hb::InstallControlCallback(&first);
+  hb::Controller second = std::move(first);
+  EXPECT_EQ(mjcb_control, nullptr);
+}
+
+// a call of the api leaves mujoco's globals as the caller had them
+TEST(Api, GivesTheCallersMujocoHandlersBack) {
+  static auto warning = [](const char*) {};
+  mju_user_warning = +warning;
+  mjcb_control = +[](const mjModel*, mjData*) {};
+  const mjfGeneric control = mjcb_control;
+  hb::MjModelPtr m = hb::LoadModel(kRobotA);
+  hb::Derive(m.get());
+  EXPECT_EQ(mju_user_warning, +warning);
+  EXPECT_EQ(mju_user_error, nullptr);
+  EXPECT_EQ(mjcb_control, control);
+  mjcb_control = nullptr;
+  mju_user_warning = nullptr;
 }
 
 }  // namespace

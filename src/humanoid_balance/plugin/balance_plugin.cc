@@ -2,7 +2,7 @@
 // <extension>, and mujoco's own tools run the paper's controller on it. at each mjData's
 // creation the instance derives its reduced model from the model (config: order, pose,
 // contacts); at each step, after the actuators' own forces, it replaces the motors' forces with
-// the controller's torques (and writes ctrl = τ / gain to show them). docs/library.md#plugin
+// the controller's (and writes ctrl = τ / gain to show them). docs/library.md#plugin
 #include <memory>
 #include <sstream>
 #include <string>
@@ -44,6 +44,7 @@ std::vector<std::string> Names(const std::string& list) {
 struct Instance {
   ReducedModel model;
   std::unique_ptr<Controller> controller;
+  double time = -1;  // of the last control period: a second mj_forward at it reuses its torques
 };
 
 int Init(const mjModel* m, mjData* d, int instance) {
@@ -63,6 +64,9 @@ int Init(const mjModel* m, mjData* d, int instance) {
   } catch (const std::exception& e) {
     mju_warning("humanoid_balance.balance: %s", e.what());
     return -1;
+  } catch (...) {
+    mju_warning("humanoid_balance.balance: the derivation failed");
+    return -1;
   }
 }
 
@@ -72,7 +76,10 @@ void Destroy(mjData* d, int instance) {
 }
 
 void Reset(const mjModel*, mjtNum*, void* data, int) {
-  if (auto* state = static_cast<Instance*>(data)) state->controller->Restart();
+  if (auto* state = static_cast<Instance*>(data)) {
+    state->controller->Restart();
+    state->time = -1;
+  }
 }
 
 void Compute(const mjModel* m, mjData* d, int instance, int) {
@@ -80,10 +87,18 @@ void Compute(const mjModel* m, mjData* d, int instance, int) {
   if (!state || inside) return;
   Inside guard;
   try {
-    const ControllerStep& step = state->controller->Step(m, d);
-    for (int i = 0; i < m->nu; ++i) d->actuator_force[i] = step.tau[i];
+    // one control period per step: mj_forward again at the same time (a paused viewer, a
+    // second call of the caller's) keeps the period's torques
+    if (d->time != state->time || state->controller->last_step().tau.size() != m->nu) {
+      state->controller->Step(m, d);
+      state->time = d->time;
+    }
+    const Eigen::VectorXd& tau = state->controller->last_step().tau;
+    for (int i = 0; i < m->nu; ++i) d->actuator_force[i] = tau[i];
   } catch (const std::exception& e) {
     mju_warning("humanoid_balance.balance: %s", e.what());
+  } catch (...) {
+    mju_warning("humanoid_balance.balance: a control step failed");
   }
 }
 

@@ -108,7 +108,8 @@
       chart.line.setAttribute('x1', chart.x(t));
       chart.line.setAttribute('x2', chart.x(t));
       chart.values.textContent = chart.names.map((name, n) =>
-          name + ' ' + (row ? Number(row[chart.indices[n]]).toPrecision(4) : '')).join('  ');
+          name + ' ' + (row && row[chart.indices[n]] !== null
+                            ? Number(row[chart.indices[n]]).toPrecision(4) : 'nan')).join('  ');
     }
     if (video && !fromVideo && Math.abs(video.currentTime - t) > 1e-3) video.currentTime = t;
   }
