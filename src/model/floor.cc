@@ -6,27 +6,9 @@
 
 #include "model/mujoco_compat.h"
 #include "model/util/error.h"
+#include "model/util/xml_escape.h"
 
 namespace hbal {
-namespace {
-
-// the characters xml does not take as they are in an attribute value
-std::string XmlEscape(const std::string& text) {
-  std::string escaped;
-  for (char c : text) {
-    switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      case '\'': escaped += "&apos;"; break;
-      default: escaped += c;
-    }
-  }
-  return escaped;
-}
-
-}  // namespace
 
 bool HasFloor(const mjModel* m) {
   for (int g = 0; g < m->ngeom; ++g) {

@@ -6,27 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/util/xml_escape.h"
 #include "render/report_assets.h"
 
 namespace hbal {
 namespace {
-
-// text as html: the five characters that mean something there escaped
-std::string Escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // a relative path as an href: every byte but the unreserved ones and '/' percent-encoded
 std::string Href(const std::string& path) {
@@ -54,7 +38,7 @@ std::string Head(const std::string& title) {
   return std::string("<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
                      "<meta name=\"viewport\" content=\"width=device-width, "
                      "initial-scale=1\">\n") +
-         kReportGenerator + "\n<title>" + Escape(title) + "</title>\n<style>\n" + ReportStyle() +
+         kReportGenerator + "\n<title>" + XmlEscape(title) + "</title>\n<style>\n" + ReportStyle() +
          "</style>\n</head>\n<body>\n";
 }
 
@@ -98,9 +82,9 @@ std::string ExpectationTable(const std::vector<ReportRow>& rows) {
       "<div class=\"scroll\"><table id=\"expectations\">\n<thead><tr><th>expectation</th>"
       "<th>value</th><th>limit</th><th>verdict</th></tr></thead>\n<tbody>\n";
   for (const ReportRow& row : rows) {
-    html += "<tr data-name=\"" + Escape(row.name) + "\" data-value=\"" +
+    html += "<tr data-name=\"" + XmlEscape(row.name) + "\" data-value=\"" +
             Number(row.value, "%.17g") + "\" data-limit=\"" + Number(row.limit, "%.17g") +
-            "\" data-passed=\"" + (row.passed ? "true" : "false") + "\"><td>" + Escape(row.name) +
+            "\" data-passed=\"" + (row.passed ? "true" : "false") + "\"><td>" + XmlEscape(row.name) +
             "</td><td>" + Number(row.value, "%.6g") + "</td><td>" + Number(row.limit, "%.6g") +
             "</td><td class=\"" + (row.passed ? "ok\">ok" : "fail\">FAIL") + "</td></tr>\n";
   }
@@ -109,7 +93,7 @@ std::string ExpectationTable(const std::vector<ReportRow>& rows) {
 
 std::string Lines(const std::vector<std::string>& lines) {
   std::string text;
-  for (const std::string& line : lines) text += Escape(line) + "\n";
+  for (const std::string& line : lines) text += XmlEscape(line) + "\n";
   return text;
 }
 
@@ -117,12 +101,12 @@ std::string Lines(const std::vector<std::string>& lines) {
 
 std::string RunReportPage(const RunReport& r) {
   std::string html = Head(r.name + ": " + (r.passed ? "passed" : "FAILED"));
-  html += "<header>\n<h1>" + Escape(r.name) + "</h1>\n<span class=\"verdict " +
+  html += "<header>\n<h1>" + XmlEscape(r.name) + "</h1>\n<span class=\"verdict " +
           (r.passed ? "passed\">passed" : "failed\">FAILED") + "</span>\n<p class=\"meta\">" +
-          "scenario " + Escape(r.scenario) + " &middot; robot " + Escape(r.robot) +
-          " &middot; MuJoCo " + Escape(r.mujoco_version) + " &middot; " +
+          "scenario " + XmlEscape(r.scenario) + " &middot; robot " + XmlEscape(r.robot) +
+          " &middot; MuJoCo " + XmlEscape(r.mujoco_version) + " &middot; " +
           Number(r.duration, "%.3g") + " s";
-  for (const std::string& set : r.overrides) html += " &middot; --set " + Escape(set);
+  for (const std::string& set : r.overrides) html += " &middot; --set " + XmlEscape(set);
   html += "</p>\n</header>\n<section>\n<h2>Run</h2>\n";
   if (!r.video.empty()) {
     html += "<video id=\"video\" src=\"" + Href(r.video) +
@@ -144,17 +128,17 @@ std::string RunReportPage(const RunReport& r) {
     html += "<section>\n<h2>Plots</h2>\n<div class=\"plots\">\n";
     for (const std::string& plot : r.plots) {
       html += "<figure><a href=\"" + Href(plot) + "\"><img src=\"" + Href(plot) + "\" alt=\"" +
-              Escape(plot) + "\"></a><figcaption>" + Escape(plot) + "</figcaption></figure>\n";
+              XmlEscape(plot) + "\"></a><figcaption>" + XmlEscape(plot) + "</figcaption></figure>\n";
     }
     html += "</div>\n</section>\n";
   }
   html += "<section>\n<h2>Files</h2>\n<ul>\n";
   for (const auto& [path, what] : r.links) {
-    html += "<li><a href=\"" + Href(path) + "\">" + Escape(path) + "</a>: " + Escape(what) +
+    html += "<li><a href=\"" + Href(path) + "\">" + XmlEscape(path) + "</a>: " + XmlEscape(what) +
             "</li>\n";
   }
   html += "</ul>\n</section>\n<section>\n<h2>Scenario</h2>\n<pre id=\"scenario\">" +
-          Escape(r.yaml) + "</pre>\n</section>\n";
+          XmlEscape(r.yaml) + "</pre>\n</section>\n";
   html += "<script type=\"application/json\" id=\"run-data\">" + SeriesJson(r) +
           "</script>\n<script>\n" + RunReportScript() + "</script>\n</body>\n</html>\n";
   return html;
@@ -162,22 +146,22 @@ std::string RunReportPage(const RunReport& r) {
 
 std::string ReportTablePage(const ReportTable& t) {
   std::string html = Head(t.title);
-  html += "<header>\n<h1>" + Escape(t.title) + "</h1>\n";
-  for (const std::string& line : t.lines) html += "<p class=\"meta\">" + Escape(line) + "</p>\n";
+  html += "<header>\n<h1>" + XmlEscape(t.title) + "</h1>\n";
+  for (const std::string& line : t.lines) html += "<p class=\"meta\">" + XmlEscape(line) + "</p>\n";
   html += "</header>\n";
   for (const std::string& figure : t.figures) {
     html += "<figure><a href=\"" + Href(figure) + "\"><img src=\"" + Href(figure) + "\" alt=\"" +
-            Escape(figure) + "\"></a></figure>\n";
+            XmlEscape(figure) + "\"></a></figure>\n";
   }
   html += "<div class=\"scroll\"><table id=\"points\">\n<thead><tr>";
-  for (const std::string& column : t.columns) html += "<th>" + Escape(column) + "</th>";
+  for (const std::string& column : t.columns) html += "<th>" + XmlEscape(column) + "</th>";
   html += "<th>report</th></tr></thead>\n<tbody>\n";
   for (size_t i = 0; i < t.cells.size(); ++i) {
     html += "<tr>";
-    for (const std::string& cell : t.cells[i]) html += "<td>" + Escape(cell) + "</td>";
+    for (const std::string& cell : t.cells[i]) html += "<td>" + XmlEscape(cell) + "</td>";
     const std::string link = i < t.row_links.size() ? t.row_links[i] : "";
     html += link.empty() ? "<td></td>"
-                         : "<td><a href=\"" + Href(link) + "\">" + Escape(link) + "</a></td>";
+                         : "<td><a href=\"" + Href(link) + "\">" + XmlEscape(link) + "</a></td>";
     html += "</tr>\n";
   }
   html += "</tbody></table></div>\n<script>\n" + std::string(TableScript()) +
